@@ -1,0 +1,114 @@
+import { solveConstraints, type Constraint, type ConstraintSystem } from './constraints';
+import { SplineError, requireFiniteAll, requireLength } from './errors';
+import { exactMatrix, matVec, matrixToNumbers, matrixToStrings } from './matrix';
+import { Rational, rational, type RationalLike } from './rational';
+
+export type CubicKind = 'hermite' | 'catmull-rom' | 'bezier' | 'bspline';
+export const CUBIC_KINDS: readonly CubicKind[] = ['hermite', 'catmull-rom', 'bezier', 'bspline'];
+
+/** A cubic family is data for the one solver: four constraints and the map R. */
+export interface CubicFamily {
+  kind: CubicKind;
+  name: string;
+  constraints: Constraint[];
+  /** R, rows in constraint order, columns in geometry order. */
+  geometryMap: Rational[][];
+  /** Names of the geometry vector's entries, in the lecture's order (TeX). */
+  geometry: string[];
+  /** Whether the curve passes through its geometry points. */
+  interpolating: boolean;
+}
+
+/** P(0), P(1), P'(0), P'(1): the constraints every family below shares. */
+export const ENDPOINT_CONSTRAINTS: readonly Constraint[] = [
+  { t: 0, derivative: 0 },
+  { t: 1, derivative: 0 },
+  { t: 0, derivative: 1 },
+  { t: 1, derivative: 1 },
+];
+
+const NEIGHBOURS = ['p_{i-1}', 'p_{i}', 'p_{i+1}', 'p_{i+2}'];
+
+export function cubicFamily(kind: CubicKind, tension: RationalLike = '1/2'): CubicFamily {
+  const constraints = [...ENDPOINT_CONSTRAINTS];
+  switch (kind) {
+    case 'hermite':
+      return {
+        kind, name: 'Hermite', constraints, interpolating: true,
+        geometry: ['P(0)', 'P(1)', "P'(0)", "P'(1)"],
+        geometryMap: exactMatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
+      };
+    case 'catmull-rom': {
+      // Tangent at pᵢ is τ·(pᵢ₊₁ − pᵢ₋₁); the lecture's spline is τ = ½.
+      const tau = rational(tension);
+      const t = tau.toString();
+      const minus = tau.neg().toString();
+      return {
+        kind, name: 'Catmull-Rom', constraints, interpolating: true, geometry: NEIGHBOURS,
+        geometryMap: exactMatrix([[0, 1, 0, 0], [0, 0, 1, 0], [minus, 0, t, 0], [0, minus, 0, t]]),
+      };
+    }
+    case 'bezier':
+      // Ends at p0 and p3; tangents 3(p1 − p0) and 3(p3 − p2).
+      return {
+        kind, name: 'Bézier', constraints, interpolating: false,
+        geometry: ['p_0', 'p_1', 'p_2', 'p_3'],
+        geometryMap: exactMatrix([[1, 0, 0, 0], [0, 0, 0, 1], [-3, 3, 0, 0], [0, 0, -3, 3]]),
+      };
+    case 'bspline':
+      // Uniform cubic B-spline: the joint's position and tangent from its three neighbours.
+      return {
+        kind, name: 'B-spline', constraints, interpolating: false, geometry: NEIGHBOURS,
+        geometryMap: exactMatrix([
+          ['1/6', '2/3', '1/6', 0],
+          [0, '1/6', '2/3', '1/6'],
+          ['-1/2', 0, '1/2', 0],
+          [0, '-1/2', 0, '1/2'],
+        ]),
+      };
+    default:
+      throw new SplineError('bad-argument', `Unknown curve kind "${String(kind)}"; use one of ${CUBIC_KINDS.join(', ')}.`);
+  }
+}
+
+const systems = new Map<string, ConstraintSystem>();
+
+/** The solved system of a family; memoised because drag handlers ask for it every frame. */
+export function familySystem(kind: CubicKind, tension: RationalLike = '1/2'): ConstraintSystem {
+  const key = `${kind}:${rational(tension).toString()}`;
+  let system = systems.get(key);
+  if (!system) {
+    const family = cubicFamily(kind, tension);
+    system = solveConstraints(family.constraints, family.geometryMap);
+    systems.set(key, system);
+  }
+  return system;
+}
+
+export function basisMatrixExact(kind: CubicKind, tension?: RationalLike): string[][] {
+  return matrixToStrings(familySystem(kind, tension).basis);
+}
+
+const floatBases = new WeakMap<ConstraintSystem, number[][]>();
+
+export function basisMatrix(kind: CubicKind, tension?: RationalLike): number[][] {
+  const system = familySystem(kind, tension);
+  let m = floatBases.get(system);
+  if (!m) floatBases.set(system, (m = matrixToNumbers(system.basis)));
+  return m.map((row) => [...row]);
+}
+
+/** [a, b, c, d] for one coordinate from its four geometry values, in floating point. */
+export function cubicCoefficients(kind: CubicKind, geometry: readonly number[], tension?: RationalLike): number[] {
+  requireLength(geometry, 4, `A ${kind} geometry vector`);
+  requireFiniteAll(geometry, 'geometry');
+  const system = familySystem(kind, tension);
+  if (!floatBases.has(system)) basisMatrix(kind, tension);
+  return floatBases.get(system)!.map((row) => row.reduce((acc, x, j) => acc + x * geometry[j]!, 0));
+}
+
+/** [a, b, c, d] exactly, reading each geometry value as the decimal a student typed. */
+export function cubicCoefficientsExact(kind: CubicKind, geometry: readonly RationalLike[], tension?: RationalLike): Rational[] {
+  requireLength(geometry, 4, `A ${kind} geometry vector`);
+  return matVec(familySystem(kind, tension).basis, geometry.map(rational));
+}

@@ -1,0 +1,103 @@
+import { SplineError, requireFiniteAll } from './errors';
+import { addPoly, linearFactor, mulPoly, padPoly, scalePoly, type ExactPoly } from './polynomial';
+import { ONE, Rational, rational, type RationalLike } from './rational';
+
+/**
+ * Lagrange interpolation: the lowest-degree polynomial through n values at n distinct nodes.
+ * The lecture's nodes are 0, 1, …, n−1; any distinct nodes work.
+ */
+export function defaultNodes(n: number): number[] {
+  return Array.from({ length: n }, (_, i) => i);
+}
+
+function checkNodes(nodes: readonly Rational[]): void {
+  nodes.forEach((a, i) =>
+    nodes.forEach((b, j) => {
+      if (j > i && a.equals(b)) {
+        throw new SplineError('repeated-node', `Nodes ${i + 1} and ${j + 1} are both t = ${a}; each point needs its own t.`);
+      }
+    }),
+  );
+}
+
+/** Lᵢ(t) = Πⱼ≠ᵢ (t − tⱼ)/(tᵢ − tⱼ): 1 at node i, 0 at every other node (the lecture's steps). */
+export function lagrangeBasisExact(nodes: readonly RationalLike[]): Rational[][] {
+  const ts = nodes.map(rational);
+  if (ts.length === 0) throw new SplineError('wrong-length', 'Interpolation needs at least one point.');
+  checkNodes(ts);
+  return ts.map((ti, i) => {
+    let numerator: Rational[] = [ONE];
+    let denominator = ONE;
+    ts.forEach((tj, j) => {
+      if (j === i) return;
+      numerator = mulPoly(numerator, linearFactor(tj));
+      denominator = denominator.mul(ti.sub(tj));
+    });
+    return padPoly(scalePoly(numerator, ONE.div(denominator)), ts.length);
+  });
+}
+
+/** Σ valueᵢ·Lᵢ(t), exactly; coefficients highest first, n of them for n points. */
+export function lagrangeExact(values: readonly RationalLike[], nodes?: readonly RationalLike[]): Rational[] {
+  const ns = nodes ?? defaultNodes(values.length);
+  if (ns.length !== values.length) {
+    throw new SplineError('wrong-length', `There are ${values.length} values but ${ns.length} nodes; give one t per value.`);
+  }
+  const basis = lagrangeBasisExact(ns);
+  const sum = basis.reduce<ExactPoly>((acc, li, i) => addPoly(acc, scalePoly(li, rational(values[i]!))), [rational(0)]);
+  return padPoly(sum, values.length);
+}
+
+export function lagrangeCoefficients(values: readonly number[], nodes?: readonly number[]): number[] {
+  requireFiniteAll(values, 'values');
+  if (nodes) requireFiniteAll(nodes, 'nodes');
+  return lagrangeExact(values, nodes).map((c) => c.toNumber());
+}
+
+/**
+ * Barycentric weights wᵢ = 1/Πⱼ≠ᵢ(tᵢ − tⱼ), for evaluation that stays accurate with many
+ * nodes where expanded coefficients lose every digit.
+ */
+export function barycentricWeights(nodes: readonly number[]): number[] {
+  requireFiniteAll(nodes, 'nodes');
+  checkNodes(nodes.map(rational));
+  return nodes.map((ti, i) => 1 / nodes.reduce((acc, tj, j) => (j === i ? acc : acc * (ti - tj)), 1));
+}
+
+export function barycentricEval(nodes: readonly number[], values: readonly number[], weights: readonly number[], t: number): number {
+  let num = 0;
+  let den = 0;
+  for (let i = 0; i < nodes.length; i++) {
+    const d = t - nodes[i]!;
+    if (d === 0) return values[i]!;
+    const w = weights[i]! / d;
+    num += w * values[i]!;
+    den += w;
+  }
+  return num / den;
+}
+
+/**
+ * Lebesgue-style growth measure: max over t in the node range of Σ|Lᵢ(t)|. Large values
+ * mean small changes in the points make large wiggles (ill-conditioned interpolation).
+ */
+export function lebesgueConstant(nodes: readonly number[], samples = 200): number {
+  const weights = barycentricWeights(nodes);
+  const lo = Math.min(...nodes);
+  const hi = Math.max(...nodes);
+  let max = 1;
+  for (let s = 0; s <= samples; s++) {
+    const t = lo + ((hi - lo) * s) / samples;
+    let num = 0;
+    let den = 0;
+    let hit = false;
+    for (let i = 0; i < nodes.length; i++) {
+      const d = t - nodes[i]!;
+      if (d === 0) { hit = true; break; }
+      num += Math.abs(weights[i]! / d);
+      den += weights[i]! / d;
+    }
+    if (!hit) max = Math.max(max, num / Math.abs(den));
+  }
+  return max;
+}

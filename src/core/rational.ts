@@ -1,0 +1,127 @@
+import { SplineError } from './errors';
+
+/**
+ * Exact rational numbers on BigInt. Everything a student reads in a matrix or an equation
+ * goes through this type, so `-1/2` never turns into `-0.49999999`. BigInt keeps repeated
+ * products (Gaussian elimination, Lagrange products over many nodes) from overflowing, which
+ * a fixed-width numerator/denominator pair would not; the type is small enough to own.
+ */
+export class Rational {
+  readonly num: bigint;
+  readonly den: bigint;
+
+  private constructor(num: bigint, den: bigint) {
+    this.num = num;
+    this.den = den;
+  }
+
+  static of(num: bigint, den: bigint = 1n): Rational {
+    if (den === 0n) throw new SplineError('bad-argument', 'Division by zero.');
+    if (den < 0n) {
+      num = -num;
+      den = -den;
+    }
+    const g = gcd(num < 0n ? -num : num, den);
+    return new Rational(num / g, den / g);
+  }
+
+  add(o: Rational): Rational {
+    return Rational.of(this.num * o.den + o.num * this.den, this.den * o.den);
+  }
+  sub(o: Rational): Rational {
+    return Rational.of(this.num * o.den - o.num * this.den, this.den * o.den);
+  }
+  mul(o: Rational): Rational {
+    return Rational.of(this.num * o.num, this.den * o.den);
+  }
+  div(o: Rational): Rational {
+    if (o.num === 0n) throw new SplineError('bad-argument', 'Division by zero.');
+    return Rational.of(this.num * o.den, this.den * o.num);
+  }
+  neg(): Rational {
+    return new Rational(-this.num, this.den);
+  }
+  isZero(): boolean {
+    return this.num === 0n;
+  }
+  isInteger(): boolean {
+    return this.den === 1n;
+  }
+  sign(): -1 | 0 | 1 {
+    return this.num === 0n ? 0 : this.num < 0n ? -1 : 1;
+  }
+  equals(o: Rational): boolean {
+    return this.num === o.num && this.den === o.den;
+  }
+  compare(o: Rational): number {
+    const d = this.num * o.den - o.num * this.den;
+    return d === 0n ? 0 : d < 0n ? -1 : 1;
+  }
+  toNumber(): number {
+    return Number(this.num) / Number(this.den);
+  }
+  /** `"3"`, `"-1/2"`. */
+  toString(): string {
+    return this.den === 1n ? this.num.toString() : `${this.num}/${this.den}`;
+  }
+  /** `"3"`, `"-\frac{1}{2}"`. */
+  toTeX(): string {
+    if (this.den === 1n) return this.num.toString();
+    const sign = this.num < 0n ? '-' : '';
+    const n = this.num < 0n ? -this.num : this.num;
+    return `${sign}\\frac{${n}}{${this.den}}`;
+  }
+}
+
+function gcd(a: bigint, b: bigint): bigint {
+  while (b !== 0n) [a, b] = [b, a % b];
+  return a === 0n ? 1n : a;
+}
+
+export const ZERO = Rational.of(0n);
+export const ONE = Rational.of(1n);
+
+export type RationalLike = Rational | number | string | bigint;
+
+const DECIMAL = /^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$/;
+const FRACTION = /^([+-]?\d+)\s*\/\s*([+-]?\d+)$/;
+
+/**
+ * Reads a number the way a student means it: `0.1` is 1/10 (from its shortest decimal
+ * spelling, not its binary value), `"-1/2"`, `".5"`, `"1e-3"`.
+ */
+export function rational(value: RationalLike): Rational {
+  if (value instanceof Rational) return value;
+  if (typeof value === 'bigint') return Rational.of(value);
+  if (typeof value === 'number') {
+    if (!Number.isFinite(value)) {
+      throw new SplineError('non-finite', `Expected a finite number, got ${String(value)}.`);
+    }
+    return parseDecimal(String(value)) ?? fail(String(value));
+  }
+  const text = value.trim().replace(/\u2212/g, '-');
+  const frac = FRACTION.exec(text);
+  if (frac) {
+    const den = BigInt(frac[2]!);
+    if (den === 0n) throw new SplineError('bad-argument', `"${value}" divides by zero.`);
+    return Rational.of(BigInt(frac[1]!), den);
+  }
+  return parseDecimal(text) ?? fail(value);
+}
+
+function fail(text: string): never {
+  throw new SplineError('bad-argument', `"${text}" is not a number (try 3, -1/2 or 0.5).`);
+}
+
+function parseDecimal(text: string): Rational | null {
+  const m = DECIMAL.exec(text);
+  if (!m) return null;
+  const [, sign, whole = '', fracPart = '', exp = '0'] = m;
+  if (whole === '' && fracPart === '') return null;
+  const digits = BigInt((whole + fracPart) || '0');
+  const scale = Number(exp) - fracPart.length;
+  if (Math.abs(scale) > 400) return null;
+  const magnitude =
+    scale >= 0 ? Rational.of(digits * 10n ** BigInt(scale)) : Rational.of(digits, 10n ** BigInt(-scale));
+  return sign === '-' ? magnitude.neg() : magnitude;
+}
