@@ -69,7 +69,8 @@ export function barycentricEval(nodes: readonly number[], values: readonly numbe
   let den = 0;
   for (let i = 0; i < nodes.length; i++) {
     const d = t - nodes[i]!;
-    if (d === 0) return values[i]!;
+    // At (or within rounding of) a node the formula is 0/0; the value there is the answer.
+    if (Math.abs(d) <= 1e-14 * (1 + Math.abs(t))) return values[i]!;
     const w = weights[i]! / d;
     num += w * values[i]!;
     den += w;

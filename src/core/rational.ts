@@ -58,7 +58,14 @@ export class Rational {
     return d === 0n ? 0 : d < 0n ? -1 : 1;
   }
   toNumber(): number {
-    return Number(this.num) / Number(this.den);
+    const n = Number(this.num);
+    const d = Number(this.den);
+    if (Math.abs(n) < 2 ** 53 && d < 2 ** 53) return n / d;
+    // Big parts would overflow to Infinity or lose the quotient: divide with 64 bits to spare.
+    const shift = bitLength(this.den) - bitLength(this.num < 0n ? -this.num : this.num) + 64;
+    const q = shift >= 0 ? (this.num << BigInt(shift)) / this.den : this.num / this.den;
+    const exponent = shift >= 0 ? -shift : 0;
+    return Number(q) * 2 ** Math.ceil(exponent / 2) * 2 ** Math.floor(exponent / 2);
   }
   /** `"3"`, `"-1/2"`. */
   toString(): string {
@@ -71,6 +78,10 @@ export class Rational {
     const n = this.num < 0n ? -this.num : this.num;
     return `${sign}\\frac{${n}}{${this.den}}`;
   }
+}
+
+function bitLength(n: bigint): number {
+  return n === 0n ? 0 : n.toString(2).length;
 }
 
 function gcd(a: bigint, b: bigint): bigint {

@@ -106,14 +106,12 @@ function halve(p: readonly number[]): [number[], number[]] {
   return [[p0, a, d, m], [m, e, c, p3]];
 }
 
+/** Inner control points within tol of the chord segment bound the whole piece (convex hull). */
 function flatEnough(x: readonly number[], y: readonly number[], tol: number): boolean {
-  const dx = x[3]! - x[0]!, dy = y[3]! - y[0]!;
-  const len = Math.hypot(dx, dy);
-  const dist = (i: number) =>
-    len === 0
-      ? Math.hypot(x[i]! - x[0]!, y[i]! - y[0]!)
-      : Math.abs((x[i]! - x[0]!) * dy - (y[i]! - y[0]!) * dx) / len;
-  return dist(1) <= tol && dist(2) <= tol;
+  return (
+    distanceToSegment(x[1]!, y[1]!, x[0]!, y[0]!, x[3]!, y[3]!) <= tol &&
+    distanceToSegment(x[2]!, y[2]!, x[0]!, y[0]!, x[3]!, y[3]!) <= tol
+  );
 }
 
 export interface Flattening {

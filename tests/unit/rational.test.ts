@@ -1,0 +1,68 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { Rational, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
+
+fc.configureGlobal({ seed: 20261214, numRuns: 200 });
+
+const small = fc.integer({ min: -1000, max: 1000 });
+const q = fc.tuple(small, fc.integer({ min: 1, max: 1000 })).map(([n, d]) => Rational.of(BigInt(n), BigInt(d)));
+const poly = fc.array(q, { minLength: 1, maxLength: 5 });
+
+describe('rationals', () => {
+  it('toNumber is the nearest double, even for huge parts', () => {
+    fc.assert(
+      fc.property(fc.double({ noNaN: true, noDefaultInfinity: true }), (x) => {
+        expect(rational(x).toNumber()).toBe(x === 0 ? 0 : x);
+      }),
+    );
+  });
+  it('field laws hold exactly', () => {
+    fc.assert(
+      fc.property(q, q, q, (a, b, c) => {
+        expect(a.add(b).mul(c).equals(a.mul(c).add(b.mul(c)))).toBe(true);
+        if (!b.isZero()) expect(a.div(b).mul(b).equals(a)).toBe(true);
+        expect(a.sub(a).isZero()).toBe(true);
+      }),
+    );
+  });
+  it('round-trips through its string', () => {
+    fc.assert(fc.property(q, (a) => rational(a.toString()).equals(a)));
+  });
+});
+
+describe('polynomials', () => {
+  it('sum and product evaluate pointwise; derivative obeys the product rule', () => {
+    fc.assert(
+      fc.property(poly, poly, q, (p, r, t) => {
+        expect(evalPolyExact(addPoly(p, r), t).equals(evalPolyExact(p, t).add(evalPolyExact(r, t)))).toBe(true);
+        expect(evalPolyExact(mulPoly(p, r), t).equals(evalPolyExact(p, t).mul(evalPolyExact(r, t)))).toBe(true);
+        const lhs = derivativePoly(mulPoly(p, r));
+        const rhs = addPoly(mulPoly(derivativePoly(p), r), mulPoly(p, derivativePoly(r)));
+        expect(evalPolyExact(lhs, t).equals(evalPolyExact(rhs, t))).toBe(true);
+      }),
+    );
+  });
+  it('typesets with exact fractions', () => {
+    expect(polyToTeX(exactPoly(['1/2', '-1/2', 1]))).toBe('\\frac{1}{2}t^{2} - \\frac{1}{2}t + 1');
+    expect(polyToText(exactPoly(['1/2', '-1/2', 1]))).toBe('1/2 t^2 - 1/2 t + 1');
+    expect(polyToTeX(exactPoly([0, 0, 0]))).toBe('0');
+    expect(polyToTeX(exactPoly([-1, 0, 0, 0]))).toBe('-t^{3}');
+  });
+});
+
+describe('matrices', () => {
+  const m4 = fc.array(fc.array(fc.integer({ min: -5, max: 5 }), { minLength: 4, maxLength: 4 }), { minLength: 4, maxLength: 4 });
+  it('A·A⁻¹ = I whenever det A ≠ 0, and the recorded steps end at the inverse', () => {
+    fc.assert(
+      fc.property(m4, (rows) => {
+        const a = exactMatrix(rows);
+        fc.pre(!determinant(a).isZero());
+        expect(matMul(a, inverse(a))).toEqual(identity(4));
+        const { steps, solution } = gaussJordan(a, identity(4));
+        const last = steps[steps.length - 1]!;
+        expect(last.left).toEqual(identity(4));
+        expect(last.right).toEqual(solution);
+      }),
+    );
+  });
+});
