@@ -39,7 +39,10 @@ export function requireFinite(value: number, what: string): number {
 }
 
 export function requireFiniteAll(values: readonly number[], what: string): void {
-  values.forEach((v, i) => requireFinite(v, `${what}[${i}]`));
+  // A plain loop: this runs on every drag frame, and the message is only built on failure.
+  for (let i = 0; i < values.length; i++) {
+    if (!Number.isFinite(values[i])) requireFinite(values[i]!, `${what}[${i}]`);
+  }
 }
 
 export function requireLength<T>(values: readonly T[], length: number, what: string): void {

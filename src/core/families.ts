@@ -72,10 +72,16 @@ export function cubicFamily(kind: CubicKind, tension: RationalLike = '1/2'): Cub
 }
 
 const systems = new Map<string, ConstraintSystem>();
+const floatBases = new Map<string, number[][]>();
+
+function systemKey(kind: CubicKind, tension: RationalLike | undefined): string {
+  // The default tension skips a BigInt parse: this key is computed on every drag frame.
+  return tension === undefined || tension === '1/2' ? `${kind}:1/2` : `${kind}:${rational(tension).toString()}`;
+}
 
 /** The solved system of a family; memoised because drag handlers ask for it every frame. */
-export function familySystem(kind: CubicKind, tension: RationalLike = '1/2'): ConstraintSystem {
-  const key = `${kind}:${rational(tension).toString()}`;
+export function familySystem(kind: CubicKind, tension?: RationalLike): ConstraintSystem {
+  const key = systemKey(kind, tension);
   let system = systems.get(key);
   if (!system) {
     const family = cubicFamily(kind, tension);
@@ -85,26 +91,29 @@ export function familySystem(kind: CubicKind, tension: RationalLike = '1/2'): Co
   return system;
 }
 
+function floatBasis(kind: CubicKind, tension: RationalLike | undefined): number[][] {
+  const key = systemKey(kind, tension);
+  let m = floatBases.get(key);
+  if (!m) floatBases.set(key, (m = matrixToNumbers(familySystem(kind, tension).basis)));
+  return m;
+}
+
 export function basisMatrixExact(kind: CubicKind, tension?: RationalLike): string[][] {
   return matrixToStrings(familySystem(kind, tension).basis);
 }
 
-const floatBases = new WeakMap<ConstraintSystem, number[][]>();
-
 export function basisMatrix(kind: CubicKind, tension?: RationalLike): number[][] {
-  const system = familySystem(kind, tension);
-  let m = floatBases.get(system);
-  if (!m) floatBases.set(system, (m = matrixToNumbers(system.basis)));
-  return m.map((row) => [...row]);
+  return floatBasis(kind, tension).map((row) => [...row]);
 }
 
 /** [a, b, c, d] for one coordinate from its four geometry values, in floating point. */
 export function cubicCoefficients(kind: CubicKind, geometry: readonly number[], tension?: RationalLike): number[] {
   requireLength(geometry, 4, `A ${kind} geometry vector`);
   requireFiniteAll(geometry, 'geometry');
-  const system = familySystem(kind, tension);
-  if (!floatBases.has(system)) basisMatrix(kind, tension);
-  return floatBases.get(system)!.map((row) => row.reduce((acc, x, j) => acc + x * geometry[j]!, 0));
+  const m = floatBasis(kind, tension);
+  const [g0, g1, g2, g3] = geometry as [number, number, number, number];
+  const row = (r: readonly number[]) => r[0]! * g0 + r[1]! * g1 + r[2]! * g2 + r[3]! * g3;
+  return [row(m[0]!), row(m[1]!), row(m[2]!), row(m[3]!)];
 }
 
 /** [a, b, c, d] exactly, reading each geometry value as the decimal a student typed. */

@@ -49,17 +49,32 @@ export function samplePiecewise(segments: readonly AxisCoefficients[], count: nu
   const dim = segments[0]!.length;
   const result = out && out.length >= count * dim ? out : new Float64Array(count * dim);
   const n = segments.length;
-  for (let s = 0; s < count; s++) {
-    const u = (s * n) / (count - 1);
-    const index = Math.min(n - 1, Math.floor(u));
-    const t = u - index;
+  const step = n / (count - 1);
+  // Segment by segment: each owns the samples whose global parameter u = s·step falls in
+  // [index, index + 1); the last one also takes u = n.
+  let s = 0;
+  for (let index = 0; index < n; index++) {
     const seg = segments[index]!;
+    const end = index === n - 1 ? count : Math.min(count, Math.ceil((index + 1) / step - 1e-9));
+    const first = s;
     for (let k = 0; k < dim; k++) {
       const p = seg[k]!;
-      let acc = 0;
-      for (let i = 0; i < p.length; i++) acc = acc * t + p[i]!;
-      result[s * dim + k] = acc;
+      if (p.length === 4) {
+        const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!;
+        for (let j = first; j < end; j++) {
+          const t = j * step - index;
+          result[j * dim + k] = ((a * t + b) * t + c) * t + d;
+        }
+      } else {
+        for (let j = first; j < end; j++) {
+          const t = j * step - index;
+          let acc = 0;
+          for (let i = 0; i < p.length; i++) acc = acc * t + p[i]!;
+          result[j * dim + k] = acc;
+        }
+      }
     }
+    s = Math.max(s, end);
   }
   return result;
 }

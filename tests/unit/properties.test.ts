@@ -29,6 +29,7 @@ import {
   evalPolyExact,
   rational,
   sampleCubic,
+  samplePiecewise,
   splitBezier,
   uniformKnots,
   bezierToHermite,
@@ -320,6 +321,21 @@ describe('geometry', () => {
       fc.property(fc.array(fc.array(coord, { minLength: 4, maxLength: 4 }), { minLength: 2, maxLength: 3 }), fc.integer({ min: 2, max: 50 }), (coeffs, n) => {
         const out = sampleCubic(coeffs, n);
         for (let s = 0; s < n; s++) coeffs.forEach((p, k) => expect(near(out[s * coeffs.length + k]!, evalPoly(p, s / (n - 1)), 1e-9)).toBe(true));
+      }),
+    );
+  });
+
+  it('samplePiecewise samples the whole spline uniformly in its global parameter', () => {
+    fc.assert(
+      fc.property(fc.array(point2, { minLength: 4, maxLength: 9 }), fc.integer({ min: 2, max: 60 }), (pts, count) => {
+        const segments = pts.slice(0, -3).map((_, i) => segmentOf('catmull-rom', pts.slice(i, i + 4)));
+        const out = samplePiecewise(segments, count);
+        for (let j = 0; j < count; j++) {
+          const u = (j * segments.length) / (count - 1);
+          const index = Math.min(segments.length - 1, Math.floor(u));
+          const expected = pointAt(segments[index]!, u - index);
+          expected.forEach((x, k) => expect(near(out[j * 2 + k]!, x, 1e-9)).toBe(true));
+        }
       }),
     );
   });

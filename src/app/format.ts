@@ -1,0 +1,16 @@
+/**
+ * Numbers for the screen: short, never NaN or Infinity, and never `-0`.
+ */
+export function formatNumber(x: number, digits = 4): string {
+  if (!Number.isFinite(x)) return '—';
+  if (Object.is(x, -0) || Math.abs(x) < 1e-12) return '0';
+  const abs = Math.abs(x);
+  if (abs >= 1e6 || abs < 1e-4) return x.toExponential(2).replace('e+', 'e');
+  return String(Number(x.toFixed(digits)));
+}
+
+export function formatPoint(p: readonly number[]): string {
+  return `(${p.map((x) => formatNumber(x)).join(', ')})`;
+}
+
+export const AXIS_NAMES = ['x', 'y', 'z'] as const;

@@ -1,0 +1,75 @@
+/**
+ * Lessons are declarative: a file per lesson calls `defineLesson` with its state, the views
+ * it shows and its text, the way KaTeX registers each function with `defineFunction`.
+ * Adding a lesson touches no view.
+ */
+import type { LessonModel } from './model/types';
+
+/** Everything a student can change in a lesson; plain JSON so it can be saved and shared. */
+export interface LessonState {
+  /** Geometry, in the lesson's own order (points, tangent vectors, …), each [x, y] or [x, y, z]. */
+  points: number[][];
+  /** The parameter shown by the t-slider. */
+  t: number;
+  options: Record<string, number | boolean | string>;
+}
+
+export type ViewName =
+  | 'curve'
+  | 'equations'
+  | 'constraint-matrix'
+  | 'basis-matrix'
+  | 'coefficients'
+  | 'blending'
+  | 'per-axis'
+  | 'notes';
+
+export type Control =
+  | { type: 'range'; key: string; label: string; min: number; max: number; step: number }
+  | { type: 'toggle'; key: string; label: string }
+  | { type: 'select'; key: string; label: string; choices: { value: string; label: string }[] }
+  | { type: 'button'; label: string; action: (state: LessonState) => LessonState };
+
+export interface LessonDefinition {
+  id: string;
+  title: string;
+  /** Position in the lecture's order. */
+  order: number;
+  /** A paragraph or two in our own words (trusted, written in this repo). */
+  intro: string;
+  /** A slip in the lecture worth pointing out, if any. */
+  commonMistake?: string;
+  initial: () => LessonState;
+  /** State → everything the views show, computed by the maths core. */
+  derive: (state: LessonState) => LessonModel;
+  views: ViewName[];
+  controls?: Control[];
+  /** Where a dragged handle with this id puts the state. */
+  moveHandle?: (state: LessonState, id: string, position: number[]) => LessonState;
+  /** Labels of state.points rows for the numeric table. */
+  pointLabels?: (state: LessonState) => string[];
+  /** Validates a state (from a table edit, a link, storage); returns a message or null. */
+  validate?: (state: LessonState) => string | null;
+}
+
+const registry = new Map<string, LessonDefinition>();
+
+export function defineLesson(lesson: LessonDefinition): LessonDefinition {
+  if (registry.has(lesson.id)) throw new Error(`Lesson "${lesson.id}" is defined twice.`);
+  registry.set(lesson.id, lesson);
+  return lesson;
+}
+
+export function getLesson(id: string): LessonDefinition | undefined {
+  return registry.get(id);
+}
+
+export function allLessons(): LessonDefinition[] {
+  return [...registry.values()].sort((a, b) => a.order - b.order);
+}
+
+/** Replaces one geometry row immutably. */
+export function withPoint(state: LessonState, index: number, point: readonly number[]): LessonState {
+  const points = state.points.map((p, i) => (i === index ? [...point] : p));
+  return { ...state, points };
+}

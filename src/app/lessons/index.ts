@@ -1,0 +1,2 @@
+// Registers every lesson (each file calls defineLesson). Order on screen comes from `order`.
+import './hermite';

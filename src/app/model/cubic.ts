@@ -1,0 +1,140 @@
+/**
+ * Turns a cubic family and its geometry into the models the matrix, equation, coefficient
+ * and blending views draw. All numbers come from the core's one constraint solver.
+ */
+import {
+  ONE,
+  cubicCoefficients,
+  derivativeAt,
+  pointAt,
+  evalPoly,
+  familySystem,
+  matVec,
+  polyToTeX,
+  polyToText,
+  rational,
+  type CubicKind,
+  type EliminationStep,
+  type Rational,
+  type RationalLike,
+  cubicFamily,
+} from '../../core';
+import { AXIS_NAMES } from '../format';
+import type { BlendingModel, DerivationStep, SystemModel } from './types';
+
+const CONSTRAINT_LABELS = ['X(0)', 'X(1)', "X'(0)", "X'(1)"];
+
+export function describeOperation(step: EliminationStep): string {
+  const op = step.operation;
+  switch (op.kind) {
+    case 'swap':
+      return `R_{${op.rows[0] + 1}} \\leftrightarrow R_{${op.rows[1] + 1}}`;
+    case 'scale':
+      return `R_{${op.row + 1}} \\leftarrow ${factorTeX(op.factor)}\\,R_{${op.row + 1}}`;
+    case 'add': {
+      const negative = op.factor.sign() < 0;
+      const abs = negative ? op.factor.neg() : op.factor;
+      const coefficient = abs.equals(ONE) ? '' : `${factorTeX(abs)}\\,`;
+      return `R_{${op.target + 1}} \\leftarrow R_{${op.target + 1}} ${negative ? '-' : '+'} ${coefficient}R_{${op.source + 1}}`;
+    }
+  }
+}
+
+function factorTeX(r: Rational): string {
+  return r.isInteger() ? r.toString() : r.toTeX();
+}
+
+/** The largest 1/n with every entry of the matrix a whole multiple of it (for ½[…], 1/6[…]). */
+export function commonFactor(m: readonly (readonly Rational[])[]): Rational {
+  let den = 1n;
+  for (const row of m) for (const x of row) den = lcm(den, x.den);
+  return rational(`1/${den}`);
+}
+
+function lcm(a: bigint, b: bigint): bigint {
+  const g = (x: bigint, y: bigint): bigint => (y === 0n ? x : g(y, x % y));
+  return (a / g(a, b)) * b;
+}
+
+const strings = (m: readonly (readonly Rational[])[]) => m.map((row) => row.map(String));
+
+/** A number as a student would type it, for exact arithmetic: snapped drag values stay short. */
+export function exactValue(x: number): Rational {
+  return rational(Number(x.toPrecision(12)));
+}
+
+export function systemModel(
+  kind: CubicKind,
+  geometry: readonly (readonly number[])[],
+  tension: RationalLike = '1/2',
+): SystemModel {
+  const system = familySystem(kind, tension);
+  const family = cubicFamily(kind, tension);
+  const factor = commonFactor(system.basis);
+  const dim = geometry[0]?.length ?? 1;
+  const axes = Array.from({ length: dim }, (_, k) => {
+    const g = geometry.map((p) => exactValue(p[k]!));
+    const coefficients = matVec(system.basis, g);
+    const name = AXIS_NAMES[k]!.toUpperCase();
+    return {
+      name,
+      geometry: g.map(String),
+      constraintValues: matVec(system.geometryMap, g).map(String),
+      coefficients: coefficients.map(String),
+      polynomialTeX: polyToTeX(coefficients),
+      polynomialText: polyToText(coefficients),
+    };
+  });
+  const derivation: DerivationStep[] = system.derivation.steps.map((step) => ({
+    operation: describeOperation(step),
+    left: strings(step.left),
+    right: strings(step.right),
+  }));
+  return {
+    family: family.name,
+    geometryLabels: family.geometry,
+    constraintLabels: CONSTRAINT_LABELS,
+    constraintMatrix: strings(system.constraintMatrix),
+    geometryMap: strings(system.geometryMap),
+    basis: strings(system.basis),
+    basisFactor: factor.toString(),
+    basisScaled: system.basis.map((row) => row.map((x) => x.div(factor).toString())),
+    derivation,
+    axes,
+  };
+}
+
+/** Column j of M read as a polynomial in t: the blending function of geometry entry j. */
+export function blendingModel(kind: CubicKind, t: number, tension: RationalLike = '1/2', labels?: string[]): BlendingModel {
+  const system = familySystem(kind, tension);
+  const family = cubicFamily(kind, tension);
+  const functions = family.geometry.map((g, j) => {
+    const column = system.basis.map((row) => row[j]!);
+    const coefficients = column.map((x) => x.toNumber());
+    return {
+      label: labels?.[j] ?? g,
+      color: j,
+      coefficients,
+      tex: polyToTeX(column),
+      text: polyToText(column),
+    };
+  });
+  return {
+    title: `${family.name} blending functions`,
+    functions,
+    range: [0, 1],
+    t,
+    weights: functions.map((f) => evalPoly(f.coefficients, t)),
+  };
+}
+
+/** Per-axis float coefficients of one segment from its four geometry points. */
+export function segmentCoefficients(kind: CubicKind, geometry: readonly (readonly number[])[], tension: RationalLike = '1/2'): number[][] {
+  const dim = geometry[0]!.length;
+  return Array.from({ length: dim }, (_, k) => cubicCoefficients(kind, geometry.map((p) => p[k]!), tension));
+}
+
+/** Point and velocity at t of a segment, for the t marker. */
+export function markerAt(segment: readonly (readonly number[])[], t: number): { point: number[]; tangent: number[] } {
+  return { point: pointAt(segment, t), tangent: derivativeAt(segment, t) };
+}

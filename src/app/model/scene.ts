@@ -1,0 +1,47 @@
+/**
+ * Shared pieces of curve scenes: a stable world window and per-axis plots.
+ */
+import { sampleCubic } from '../../core';
+import { AXIS_NAMES } from '../format';
+import type { PerAxisModel } from './types';
+
+/**
+ * A window around the points, padded and rounded outward to a coarse grid so that small
+ * drags do not rescale the plot under the student's pointer.
+ */
+export function fitBounds(points: readonly (readonly number[])[], projection: [number, number] = [0, 1], minSpan = 2): [number, number, number, number] {
+  const xs = points.map((p) => p[projection[0]]!).filter(Number.isFinite);
+  const ys = points.map((p) => p[projection[1]]!).filter(Number.isFinite);
+  if (xs.length === 0) return [-1, 1, -1, 1];
+  let [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+  const span = Math.max(x1 - x0, y1 - y0, minSpan);
+  const pad = span * 0.2;
+  const grain = 10 ** Math.floor(Math.log10(span)) / 2;
+  const down = (v: number) => Math.floor(v / grain) * grain;
+  const up = (v: number) => Math.ceil(v / grain) * grain;
+  [x0, x1, y0, y1] = [down(x0 - pad), up(x1 + pad), down(y0 - pad), up(y1 + pad)];
+  return [x0, x1, y0, y1];
+}
+
+/** Samples of a segment list, to include the curve itself in the window. */
+export function curveSamples(segments: readonly (readonly (readonly number[])[])[], perSegment = 9): number[][] {
+  return segments.flatMap((seg) => {
+    const flat = sampleCubic(seg, perSegment);
+    const dim = seg.length;
+    return Array.from({ length: perSegment }, (_, i) => Array.from(flat.subarray(i * dim, i * dim + dim)));
+  });
+}
+
+/** x(t), y(t), (z(t)) of a piecewise curve over its global parameter, for the per-axis view. */
+export function perAxisModel(segments: readonly (readonly (readonly number[])[])[], t: number, perSegment = 48): PerAxisModel {
+  const dim = segments[0]?.length ?? 0;
+  const axes = Array.from({ length: dim }, (_, k) => ({
+    name: AXIS_NAMES[k]!,
+    color: k,
+    polyline: segments.flatMap((seg, s) => {
+      const flat = sampleCubic([[1, s], [...seg[k]!]], perSegment);
+      return Array.from({ length: perSegment }, (_, i) => [flat[2 * i]!, flat[2 * i + 1]!]);
+    }),
+  }));
+  return { axes, range: [0, segments.length], t };
+}

@@ -1,0 +1,192 @@
+/**
+ * The app around the lessons: table of contents, previous/next, the hash route `#/<id>`,
+ * and the one-way pipeline inputs → state → derive (core) → views for the open lesson.
+ */
+import { allLessons, getLesson, type Control, type LessonDefinition, type LessonState } from './lesson';
+import type { LessonModel } from './model/types';
+import { clearState, loadState, saveState } from './persist';
+import { Store } from './store';
+import { createView, el, type ViewContext, type ViewInstance } from './views/registry';
+
+export interface MountedLesson {
+  root: HTMLElement;
+  store: Store<LessonState>;
+  dispose(): void;
+}
+
+/** Message beside the field that produced it; the field keeps what was typed. */
+export function reportInvalid(where: HTMLElement, message: string | null): void {
+  const id = `${where.id || (where.id = `f${Math.random().toString(36).slice(2, 9)}`)}-error`;
+  let note = document.getElementById(id);
+  if (!message) {
+    where.removeAttribute('aria-invalid');
+    where.removeAttribute('aria-describedby');
+    note?.remove();
+    return;
+  }
+  if (!note) {
+    note = el('span', { className: 'field-error', attrs: { id, role: 'alert' } });
+    where.insertAdjacentElement('afterend', note);
+  }
+  note.textContent = message;
+  where.setAttribute('aria-invalid', 'true');
+  where.setAttribute('aria-describedby', id);
+}
+
+function controlNode(control: Control, store: Store<LessonState>, lesson: LessonDefinition, status: HTMLElement): HTMLElement {
+  const set = (key: string, value: number | boolean | string) => {
+    const state = store.state;
+    store.set({ ...state, options: { ...state.options, [key]: value } });
+  };
+  switch (control.type) {
+    case 'range': {
+      const input = el('input', { attrs: { type: 'range', min: String(control.min), max: String(control.max), step: String(control.step), 'data-option': control.key } });
+      const out = el('output');
+      input.addEventListener('input', () => set(control.key, Number(input.value)));
+      const label = el('label', { className: 'control' }, `${control.label} `, input, out);
+      store.subscribe((s) => {
+        const v = String(s.options[control.key]);
+        if (input.value !== v) input.value = v;
+        out.textContent = v;
+      });
+      return label;
+    }
+    case 'toggle': {
+      const input = el('input', { attrs: { type: 'checkbox', 'data-option': control.key } });
+      input.addEventListener('change', () => set(control.key, input.checked));
+      store.subscribe((s) => (input.checked = Boolean(s.options[control.key])));
+      return el('label', { className: 'control' }, input, ` ${control.label}`);
+    }
+    case 'select': {
+      const select = el('select', { attrs: { 'data-option': control.key } }, ...control.choices.map((c) => el('option', { text: c.label, attrs: { value: c.value } })));
+      select.addEventListener('change', () => set(control.key, select.value));
+      store.subscribe((s) => (select.value = String(s.options[control.key])));
+      return el('label', { className: 'control' }, `${control.label} `, select);
+    }
+    case 'button': {
+      const button = el('button', { className: 'btn', text: control.label, attrs: { type: 'button' } });
+      button.addEventListener('click', () => {
+        const next = control.action(store.state);
+        const problem = lesson.validate?.(next) ?? null;
+        status.textContent = problem ?? '';
+        if (!problem) store.set(next);
+      });
+      return button;
+    }
+  }
+}
+
+/** Mounts one lesson with the views it names (all of them, or the `only` subset for embeds). */
+export function mountLesson(container: HTMLElement, lesson: LessonDefinition, options: { only?: string[]; initial?: LessonState; persist?: boolean } = {}): MountedLesson {
+  const loaded = options.initial ? { state: options.initial } : options.persist === false ? { state: lesson.initial() } : loadState(lesson);
+  const store = new Store<LessonState>(loaded.state);
+  const root = el('section', { className: 'lesson', attrs: { 'data-lesson': lesson.id, 'aria-labelledby': `title-${lesson.id}` } });
+  const head = el('header', { className: 'slide-head' });
+  const title = el('h1', { text: lesson.title, attrs: { id: `title-${lesson.id}` } });
+  const intro = el('div', { className: 'intro' });
+  intro.innerHTML = lesson.intro; // written in this repository, never from input
+  head.append(title, intro);
+  if (lesson.commonMistake) {
+    const aside = el('aside', { className: 'mistake' }, el('strong', { text: 'Common mistake: ' }), lesson.commonMistake);
+    head.append(aside);
+  }
+  const status = el('p', { className: 'lesson-status', attrs: { role: 'status', 'data-role': 'status' } });
+  if (loaded.notice) status.textContent = loaded.notice;
+  const controls = el('div', { className: 'controls' });
+  for (const c of lesson.controls ?? []) controls.append(controlNode(c, store, lesson, status));
+  const reset = el('button', { className: 'btn', text: 'Reset', attrs: { type: 'button', 'data-role': 'reset' } });
+  reset.addEventListener('click', () => {
+    clearState(lesson.id);
+    status.textContent = '';
+    store.set(lesson.initial());
+  });
+  controls.append(reset);
+  head.append(controls, status);
+  const grid = el('div', { className: 'views-grid' });
+  root.append(head, grid);
+  container.append(root);
+
+  const ctx: ViewContext = {
+    lesson,
+    getState: () => store.state,
+    setState: (next) => store.set(next),
+    highlight: (index) => {
+      if (index === null) delete root.dataset.highlight;
+      else root.dataset.highlight = String(index % 4);
+    },
+    reportInvalid,
+  };
+  const names = options.only ? lesson.views.filter((v) => options.only!.includes(v)) : lesson.views;
+  const views: ViewInstance[] = names.map((name) => {
+    const panel = el('div');
+    grid.append(panel);
+    return createView(name, panel, ctx);
+  });
+
+  let good: { state: LessonState; model: LessonModel } | null = null;
+  const render = (state: LessonState) => {
+    let model: LessonModel;
+    try {
+      model = lesson.derive(state);
+    } catch (err) {
+      // Keep the last good state on screen and say why the change was refused.
+      status.textContent = `That change was not applied: ${(err as Error).message}`;
+      if (good && good.state !== state) store.set(good.state);
+      return;
+    }
+    if (good && status.textContent?.startsWith('That change')) status.textContent = '';
+    good = { state, model };
+    for (const v of views) v.update(model, state);
+    if (options.persist !== false) saveState(lesson.id, state);
+  };
+  store.subscribe(render);
+  store.flush();
+  return { root, store, dispose: () => store.dispose() };
+}
+
+function toc(current: string | null): HTMLElement {
+  const nav = el('nav', { className: 'toc', attrs: { 'aria-label': 'Lessons' } });
+  const list = el('ol');
+  for (const l of allLessons()) {
+    const a = el('a', { text: l.title, attrs: { href: `#/${l.id}` } });
+    if (l.id === current) a.setAttribute('aria-current', 'page');
+    list.append(el('li', {}, a));
+  }
+  nav.append(list);
+  return nav;
+}
+
+export function startApp(app: HTMLElement): void {
+  const header = el('header', { className: 'topbar' });
+  const main = el('main', { attrs: { id: 'main', tabindex: '-1' } });
+  app.append(header, main);
+  let mounted: MountedLesson | null = null;
+
+  const route = () => {
+    const id = location.hash.replace(/^#\/?/, '').split(/[/?]/)[0] ?? '';
+    const lesson = getLesson(id);
+    mounted?.dispose();
+    mounted = null;
+    main.replaceChildren();
+    const lessons = allLessons();
+    const index = lesson ? lessons.indexOf(lesson) : -1;
+    const prev = lessons[index - 1];
+    const next = lessons[index + 1];
+    const menu = el('details', { className: 'toc-menu' }, el('summary', { text: 'Lessons' }), toc(lesson?.id ?? null));
+    const brand = el('a', { className: 'brand', text: 'Spline Lab', attrs: { href: '#/' } });
+    const pager = el('div', { className: 'pager' });
+    if (prev) pager.append(el('a', { className: 'btn', text: `← ${prev.title}`, attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }));
+    if (next) pager.append(el('a', { className: 'btn', text: `${next.title} →`, attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }));
+    header.replaceChildren(brand, menu, pager);
+    if (!lesson) {
+      if (id) main.append(el('p', { className: 'lesson-status', text: `There is no lesson called “${id.slice(0, 40)}”. Pick one below.` }));
+      main.append(el('h1', { text: 'Parametric cubic curves, live' }), el('p', { className: 'intro', text: 'Each lesson follows one step of the lecture. Drag the points, type exact numbers, and watch every matrix, coefficient and plot follow.' }), toc(null));
+      document.title = 'Spline Lab';
+      return;
+    }
+    document.title = `${lesson.title} — Spline Lab`;
+    mounted = mountLesson(main, lesson);
+  };
+  window.addEventListener('hashchange', route);
+  route();
+}

@@ -1,0 +1,437 @@
+import { flattenCubic, rational, sampleCubic, transformCoefficients } from '../../core';
+import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
+import type { LessonState } from '../lesson';
+import type { CurveScene, Handle } from '../model/types';
+import { defineView, el, setAttr, setText, svg, type ViewContext } from './registry';
+
+const W = 640;
+const H = 480;
+const PAD = 24;
+/** Pointer drags snap to this grid (world units) so exact fractions stay readable; Alt drags freely. */
+const SNAP = 0.05;
+const KEY_STEP = 0.1;
+const KEY_STEP_LARGE = 1;
+/** Flattening tolerance in SVG units (≈ a third of a pixel at 1:1). */
+const FLAT_TOLERANCE = 0.3;
+
+interface Frame {
+  scale: number;
+  ox: number;
+  oy: number;
+  bounds: [number, number, number, number];
+}
+
+function frameFor(bounds: [number, number, number, number]): Frame {
+  const [xmin, xmax, ymin, ymax] = bounds;
+  const scale = Math.min((W - 2 * PAD) / (xmax - xmin), (H - 2 * PAD) / (ymax - ymin));
+  const ox = (W - (xmax - xmin) * scale) / 2 - xmin * scale;
+  const oy = (H - (ymax - ymin) * scale) / 2 + ymax * scale;
+  return { scale, ox, oy, bounds };
+}
+
+const toScreen = (f: Frame, p: readonly number[]): [number, number] => [f.ox + p[0]! * f.scale, f.oy - p[1]! * f.scale];
+const toWorld = (f: Frame, x: number, y: number): [number, number] => [(x - f.ox) / f.scale, (f.oy - y) / f.scale];
+
+function niceStep(span: number): number {
+  const raw = span / 10;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? p * 10;
+}
+
+function pathFromPoints(points: readonly (readonly number[])[], closed = false): string {
+  if (points.length === 0) return '';
+  const body = points.map((p, i) => `${i === 0 ? 'M' : 'L'}${p[0]!.toFixed(2)} ${p[1]!.toFixed(2)}`).join('');
+  return closed ? `${body}Z` : body;
+}
+
+function segmentPath(f: Frame, segment: readonly (readonly number[])[], projection: [number, number]): string {
+  const planar = [segment[projection[0]]!, segment[projection[1]]!];
+  const screen = transformCoefficients(planar, { linear: [[f.scale, 0], [0, -f.scale]], translation: [f.ox, f.oy] });
+  let flat: number[];
+  if (planar[0]!.length <= 4) {
+    const padded = screen.map((p) => [...Array<number>(4 - p.length).fill(0), ...p]);
+    flat = flattenCubic(padded, FLAT_TOLERANCE);
+  } else {
+    flat = Array.from(sampleCubic(screen, 256));
+  }
+  let d = '';
+  for (let i = 0; i < flat.length; i += 2) d += `${i === 0 ? 'M' : 'L'}${flat[i]!.toFixed(2)} ${flat[i + 1]!.toFixed(2)}`;
+  return d;
+}
+
+function describeHandle(h: Handle, projection: [number, number]): string {
+  const coords = h.kind === 'tangent' && h.anchor ? h.position.map((x, k) => x - h.anchor![k]!) : h.position;
+  return `${h.label}: ${coords.map((x, k) => `${AXIS_NAMES[k] ?? k} ${formatNumber(x)}`).join(', ')}` +
+    (projection[0] !== 0 || projection[1] !== 1 ? ` (showing ${AXIS_NAMES[projection[0]]}${AXIS_NAMES[projection[1]]})` : '');
+}
+
+export function parseNumberField(text: string): number {
+  // Fractions like -1/2 are welcome; the core reads them exactly.
+  return rational(text).toNumber();
+}
+
+function createCurveView(root: HTMLElement, ctx: ViewContext) {
+  const figure = el('figure', { className: 'curve-figure' });
+  const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'curve-svg', role: 'group' });
+  const title = svg('title');
+  plot.append(title);
+  const gridLayer = svg('g', { class: 'grid' });
+  const overlayLayer = svg('g', { class: 'overlays' });
+  const shapeLayer = svg('g', { class: 'shapes' });
+  const markerLayer = svg('g', { class: 'marker' });
+  const handleLayer = svg('g', { class: 'handles' });
+  plot.append(gridLayer, overlayLayer, shapeLayer, markerLayer, handleLayer);
+  const caption = el('figcaption', { className: 'readouts', attrs: { 'aria-live': 'polite' } });
+  figure.append(plot, caption);
+
+  const tRow = el('div', { className: 't-row' });
+  const tLabel = el('label', { className: 't-label' });
+  const tText = el('span', { text: 't' });
+  const tInput = el('input', { attrs: { type: 'range', min: '0', max: '1', step: '0.01', 'data-role': 't-slider' } });
+  tLabel.append(tText, tInput);
+  const tReadout = el('output', { className: 't-readout', attrs: { 'data-role': 't-readout' } });
+  const play = el('button', { className: 'btn', text: 'Play', attrs: { type: 'button', 'aria-pressed': 'false', 'data-role': 'play' } });
+  tRow.append(tLabel, play, tReadout);
+
+  const tableWrap = el('div', { className: 'point-table' });
+  root.append(figure, tRow, tableWrap);
+
+  let frame = frameFor([-1, 1, -1, 1]);
+  let projection: [number, number] = [0, 1];
+  let dragging: { id: string; pointer: number; moved: boolean } | null = null;
+  let selected: string | null = null;
+  let handles: Handle[] = [];
+  const handleNodes = new Map<string, SVGGElement>();
+  const shapeNodes = new Map<string, SVGPathElement>();
+  let lastGridKey = '';
+
+  const lesson = ctx.lesson;
+  const move = (id: string, world: number[]) => {
+    if (!lesson.moveHandle) return;
+    const state = ctx.getState();
+    const h = handles.find((x) => x.id === id);
+    if (!h) return;
+    // A drag in a 2D projection of 3D data keeps the hidden coordinate.
+    const full = [...h.position];
+    full[projection[0]] = world[0]!;
+    full[projection[1]] = world[1]!;
+    ctx.setState(lesson.moveHandle(state, id, full));
+  };
+  const snap = (x: number, free: boolean) => (free ? Number(x.toFixed(4)) : Math.round(x / SNAP) * SNAP);
+  const pointerWorld = (e: PointerEvent | MouseEvent): [number, number] => {
+    const m = plot.getScreenCTM();
+    if (!m) return [0, 0];
+    const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
+    return toWorld(frame, pt.x, pt.y);
+  };
+
+  plot.addEventListener('pointerdown', (e) => {
+    const target = (e.target as Element).closest<SVGGElement>('.handle');
+    if (!target) return;
+    e.preventDefault();
+    target.focus();
+    plot.setPointerCapture(e.pointerId);
+    dragging = { id: target.dataset.id!, pointer: e.pointerId, moved: false };
+    root.classList.add('dragging');
+  });
+  plot.addEventListener('pointermove', (e) => {
+    if (!dragging || e.pointerId !== dragging.pointer) return;
+    dragging.moved = true;
+    const [x, y] = pointerWorld(e);
+    move(dragging.id, [snap(x, e.altKey), snap(y, e.altKey)]);
+  });
+  const endDrag = (e: PointerEvent) => {
+    if (!dragging || e.pointerId !== dragging.pointer) return;
+    if (!dragging.moved) selectHandle(selected === dragging.id ? null : dragging.id);
+    else selectHandle(null);
+    dragging = null;
+    root.classList.remove('dragging');
+    if (plot.hasPointerCapture(e.pointerId)) plot.releasePointerCapture(e.pointerId);
+  };
+  plot.addEventListener('pointerup', endDrag);
+  plot.addEventListener('pointercancel', endDrag);
+  // Single-pointer alternative to dragging: select a point, then click where it should go.
+  plot.addEventListener('click', (e) => {
+    if ((e.target as Element).closest('.handle') || !selected) return;
+    const [x, y] = pointerWorld(e);
+    move(selected, [snap(x, false), snap(y, false)]);
+    selectHandle(null);
+  });
+
+  function selectHandle(id: string | null) {
+    selected = id;
+    handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
+    root.classList.toggle('has-selection', id !== null);
+  }
+
+  function handleNode(h: Handle): SVGGElement {
+    let g = handleNodes.get(h.id);
+    if (g) return g;
+    g = svg('g', { class: `handle handle-${h.kind} g${h.color % 4}`, tabindex: 0, role: 'slider', 'data-id': h.id, 'aria-roledescription': 'draggable point' });
+    const line = svg('line', { class: 'handle-stem' });
+    const hit = svg('circle', { class: 'handle-hit', r: 16 });
+    const dot = svg('circle', { class: 'handle-dot', r: h.kind === 'tangent' ? 6 : 8 });
+    const label = svg('text', { class: 'handle-label', dx: 12, dy: -12 });
+    g.append(line, hit, dot, label);
+    g.addEventListener('keydown', (e) => {
+      const dirs: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const d = dirs[e.key];
+      if (e.key === 'Escape') selectHandle(null);
+      if (!d) return;
+      e.preventDefault();
+      const cur = handles.find((x) => x.id === h.id);
+      if (!cur) return;
+      const step = e.shiftKey ? KEY_STEP_LARGE : KEY_STEP;
+      const px = cur.position[projection[0]]! + d[0] * step;
+      const py = cur.position[projection[1]]! + d[1] * step;
+      move(h.id, [Number(px.toFixed(6)), Number(py.toFixed(6))]);
+    });
+    g.addEventListener('focus', () => ctx.highlight(h.color));
+    g.addEventListener('blur', () => ctx.highlight(null));
+    g.addEventListener('pointerenter', () => ctx.highlight(h.color));
+    g.addEventListener('pointerleave', () => ctx.highlight(null));
+    handleNodes.set(h.id, g);
+    handleLayer.append(g);
+    return g;
+  }
+
+  function drawGrid() {
+    const [xmin, xmax, ymin, ymax] = frame.bounds;
+    const key = frame.bounds.join(',');
+    if (key === lastGridKey) return;
+    lastGridKey = key;
+    gridLayer.replaceChildren();
+    const [x0, y0] = toWorld(frame, 0, H);
+    const [x1, y1] = toWorld(frame, W, 0);
+    const step = niceStep(Math.max(xmax - xmin, ymax - ymin));
+    const lines: string[] = [];
+    const labels: SVGTextElement[] = [];
+    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
+      const [sx] = toScreen(frame, [x, 0]);
+      lines.push(`M${sx.toFixed(1)} 0V${H}`);
+      const t = svg('text', { x: sx + 3, y: H - 6, class: 'tick' });
+      t.textContent = formatNumber(x);
+      labels.push(t);
+    }
+    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
+      const [, sy] = toScreen(frame, [0, y]);
+      lines.push(`M0 ${sy.toFixed(1)}H${W}`);
+      const t = svg('text', { x: 4, y: sy - 3, class: 'tick' });
+      t.textContent = formatNumber(y);
+      labels.push(t);
+    }
+    const [ax, ay] = toScreen(frame, [0, 0]);
+    gridLayer.append(
+      svg('path', { d: lines.join(''), class: 'grid-lines' }),
+      svg('path', { d: `M0 ${ay.toFixed(1)}H${W}M${ax.toFixed(1)} 0V${H}`, class: 'axis-lines' }),
+      ...labels,
+    );
+  }
+
+  function project(p: readonly number[]): [number, number] {
+    return toScreen(frame, [p[projection[0]] ?? 0, p[projection[1]] ?? 0]);
+  }
+
+  function drawShapes(scene: CurveScene) {
+    const seen = new Set<string>();
+    for (const shape of scene.shapes) {
+      seen.add(shape.id);
+      let path = shapeNodes.get(shape.id);
+      if (!path) {
+        path = svg('path', { 'data-shape': shape.id });
+        shapeNodes.set(shape.id, path);
+        shapeLayer.append(path);
+      }
+      setAttr(path, 'class', `shape shape-${shape.role}${shape.color !== undefined ? ` c${shape.color % 6}` : ''}`);
+      const d = shape.segments
+        ? shape.segments.map((s) => segmentPath(frame, s, projection)).join('')
+        : pathFromPoints((shape.polyline ?? []).map(project));
+      path.setAttribute('d', d);
+      if (shape.dots && shape.polyline) {
+        path.setAttribute('marker-mid', 'url(#dot)');
+        path.setAttribute('marker-start', 'url(#dot)');
+        path.setAttribute('marker-end', 'url(#dot)');
+      }
+    }
+    shapeNodes.forEach((node, id) => {
+      if (!seen.has(id)) {
+        node.remove();
+        shapeNodes.delete(id);
+      }
+    });
+  }
+
+  function drawOverlays(scene: CurveScene) {
+    // Overlays are few and change shape with options; rebuilding one path each is cheap.
+    const nodes = scene.overlays.map((o) => {
+      const pts = o.points.map(project);
+      const cls = `overlay overlay-${o.kind}${o.color !== undefined ? ` g${o.color % 4}` : ''}`;
+      if (o.kind === 'vector') {
+        const [a, b] = pts as [[number, number], [number, number]];
+        return svg('line', { x1: a[0], y1: a[1], x2: b[0], y2: b[1], class: cls, 'marker-end': 'url(#arrow)' });
+      }
+      return svg('path', { d: pathFromPoints(pts, o.closed), class: cls });
+    });
+    overlayLayer.replaceChildren(...nodes);
+  }
+
+  function drawMarker(scene: CurveScene) {
+    markerLayer.replaceChildren();
+    if (!scene.marker) return;
+    const [x, y] = project(scene.marker.point);
+    const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]!));
+    markerLayer.append(
+      svg('line', { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' }),
+      svg('circle', { cx: x, cy: y, r: 7, class: 'marker-dot', 'data-role': 't-marker' }),
+    );
+  }
+
+  function drawHandles(scene: CurveScene) {
+    handles = scene.handles;
+    const seen = new Set(handles.map((h) => h.id));
+    handleNodes.forEach((node, id) => {
+      if (!seen.has(id)) {
+        node.remove();
+        handleNodes.delete(id);
+      }
+    });
+    for (const h of handles) {
+      const g = handleNode(h);
+      const [x, y] = project(h.position);
+      setAttr(g, 'transform', `translate(${x.toFixed(2)} ${y.toFixed(2)})`);
+      setAttr(g, 'aria-label', h.label);
+      setAttr(g, 'aria-valuenow', formatNumber(h.position[projection[0]]!));
+      setAttr(g, 'aria-valuetext', describeHandle(h, projection));
+      const [line, , , label] = g.children as unknown as [SVGLineElement, SVGCircleElement, SVGCircleElement, SVGTextElement];
+      if (h.kind === 'tangent' && h.anchor) {
+        const [axs, ays] = project(h.anchor);
+        setAttr(line, 'x1', (axs - x).toFixed(2));
+        setAttr(line, 'y1', (ays - y).toFixed(2));
+        setAttr(line, 'x2', '0');
+        setAttr(line, 'y2', '0');
+      }
+      setText(label, h.label);
+    }
+  }
+
+  const tableInputs = new Map<string, HTMLInputElement>();
+  let tableKey = '';
+  function drawTable(state: LessonState) {
+    const labels = lesson.pointLabels?.(state) ?? state.points.map((_, i) => `Point ${i + 1}`);
+    const dim = state.points[0]?.length ?? 2;
+    const key = `${labels.join('|')}:${dim}`;
+    if (key !== tableKey) {
+      tableKey = key;
+      tableInputs.clear();
+      const table = el('table', { className: 'coords' });
+      const caption = el('caption', { text: 'Exact values (type a number or a fraction such as -1/2)' });
+      const head = el('tr', {}, el('th', { text: 'entry', attrs: { scope: 'col' } }), ...Array.from({ length: dim }, (_, k) => el('th', { text: AXIS_NAMES[k]!, attrs: { scope: 'col' } })));
+      table.append(caption, el('thead', {}, head));
+      const body = el('tbody');
+      labels.forEach((label, row) => {
+        const tr = el('tr', { className: `g${row % 4}` }, el('th', { text: label, attrs: { scope: 'row' } }));
+        for (let k = 0; k < dim; k++) {
+          const input = el('input', { attrs: { type: 'text', inputmode: 'decimal', 'aria-label': `${label} ${AXIS_NAMES[k]}`, 'data-row': String(row), 'data-axis': String(k), spellcheck: 'false' } });
+          const cell = el('td', {}, input);
+          input.addEventListener('change', () => commitField(input, row, k));
+          input.addEventListener('keydown', (e) => e.key === 'Enter' && commitField(input, row, k));
+          input.addEventListener('focus', () => ctx.highlight(row));
+          input.addEventListener('blur', () => ctx.highlight(null));
+          tableInputs.set(`${row}:${k}`, input);
+          tr.append(cell);
+        }
+        body.append(tr);
+      });
+      table.append(body);
+      tableWrap.replaceChildren(table);
+    }
+    state.points.forEach((p, row) =>
+      p.forEach((v, k) => {
+        const input = tableInputs.get(`${row}:${k}`);
+        if (input && document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = formatNumber(v, 6);
+      }),
+    );
+  }
+
+  function commitField(input: HTMLInputElement, row: number, axis: number) {
+    const state = ctx.getState();
+    let value: number;
+    try {
+      value = parseNumberField(input.value);
+    } catch (err) {
+      ctx.reportInvalid(input, (err as Error).message);
+      return;
+    }
+    const points = state.points.map((p, i) => (i === row ? p.map((x, k) => (k === axis ? value : x)) : p));
+    const next = { ...state, points };
+    const problem = lesson.validate?.(next) ?? null;
+    ctx.reportInvalid(input, problem);
+    if (!problem) ctx.setState(next);
+  }
+
+  tInput.addEventListener('input', () => {
+    const state = ctx.getState();
+    ctx.setState({ ...state, t: Number(tInput.value) });
+  });
+
+  let playing = 0;
+  const reduce = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+  function stopPlay() {
+    if (playing) cancelAnimationFrame(playing);
+    playing = 0;
+    play.textContent = 'Play';
+    play.setAttribute('aria-pressed', 'false');
+  }
+  play.addEventListener('click', () => {
+    if (playing) return stopPlay();
+    play.textContent = 'Pause';
+    play.setAttribute('aria-pressed', 'true');
+    let last = performance.now();
+    const max = Number(tInput.max);
+    const tick = (now: number) => {
+      const state = ctx.getState();
+      // Reduced motion: jump in tenths twice a second instead of gliding.
+      const dt = reduce ? (now - last >= 500 ? max / 10 : 0) : ((now - last) / 4000) * max;
+      if (dt > 0) {
+        last = now;
+        const next = state.t + dt > max + 1e-9 ? 0 : Math.min(max, state.t + dt);
+        ctx.setState({ ...state, t: Number(next.toFixed(4)) });
+      }
+      playing = requestAnimationFrame(tick);
+    };
+    playing = requestAnimationFrame(tick);
+  });
+
+  const defs = svg('defs');
+  const arrow = svg('marker', { id: 'arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 7, markerHeight: 7, orient: 'auto-start-reverse' });
+  arrow.append(svg('path', { d: 'M0 0L10 5L0 10z', class: 'arrow-head' }));
+  const dot = svg('marker', { id: 'dot', viewBox: '0 0 10 10', refX: 5, refY: 5, markerWidth: 5, markerHeight: 5 });
+  dot.append(svg('circle', { cx: 5, cy: 5, r: 4, class: 'sample-dot' }));
+  defs.append(arrow, dot);
+  plot.prepend(defs);
+
+  return {
+    update(model: import('../model/types').LessonModel, state: LessonState) {
+      const scene = model.scene;
+      if (!scene) return;
+      projection = scene.projection ?? [0, 1];
+      if (!dragging) frame = frameFor(scene.bounds);
+      drawGrid();
+      drawShapes(scene);
+      drawOverlays(scene);
+      drawMarker(scene);
+      drawHandles(scene);
+      drawTable(state);
+      setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}`);
+      caption.replaceChildren(...(scene.readouts ?? []).map((r) => el('span', { text: r })));
+      const tMax = String(scene.tRange?.[1] ?? 1);
+      setAttr(tInput, 'max', tMax);
+      if (document.activeElement !== tInput || tInput.value !== String(state.t)) tInput.value = String(state.t);
+      setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(state.t)}`);
+      setText(tReadout, scene.marker ? `t = ${formatNumber(state.t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)}` : `t = ${formatNumber(state.t, 2)}`);
+      tRow.hidden = !scene.marker;
+    },
+  };
+}
+
+defineView('curve', 'Curve', createCurveView);

@@ -1,0 +1,180 @@
+/**
+ * Function plots against t: the blending (basis) functions with a cursor at the current t,
+ * and x(t), y(t), z(t) per axis. Both draw polylines the core sampled or coefficients it solved.
+ */
+import { sampleCubic } from '../../core';
+import { formatNumber } from '../format';
+import { renderTeX } from '../tex';
+import type { LessonModel } from '../model/types';
+import { defineView, el, setAttr, setText, svg, type ViewContext } from './registry';
+
+const W = 480;
+const H = 260;
+const PAD = { left: 36, right: 12, top: 12, bottom: 26 };
+
+interface Series {
+  label: string;
+  color: number;
+  points: number[][];
+}
+
+/** Samples a blending polynomial over t ∈ [0, 1] as [t, value] pairs, with the core's sampler. */
+function samplePolynomial(coefficients: readonly number[], count = 97): number[][] {
+  const flat = sampleCubic([[1, 0], [...coefficients]], count);
+  const out: number[][] = [];
+  for (let i = 0; i < count; i++) out.push([flat[2 * i]!, flat[2 * i + 1]!]);
+  return out;
+}
+
+function createPlot(root: HTMLElement, label: string) {
+  const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'fn-plot', role: 'img', 'aria-label': label });
+  const grid = svg('g', { class: 'grid' });
+  const lines = svg('g', { class: 'fn-lines' });
+  const cursor = svg('line', { class: 'fn-cursor', y1: PAD.top, y2: H - PAD.bottom });
+  const dots = svg('g', { class: 'fn-dots' });
+  plot.append(grid, lines, cursor, dots);
+  root.append(plot);
+  let gridKey = '';
+  return {
+    draw(series: Series[], range: [number, number], t: number, marks: number[] = []) {
+      const values = series.flatMap((s) => s.points.map((p) => p[1]!)).filter(Number.isFinite);
+      let lo = Math.min(0, ...values);
+      let hi = Math.max(1, ...values);
+      if (hi - lo < 1e-9) hi = lo + 1;
+      const pad = (hi - lo) * 0.05;
+      lo -= pad;
+      hi += pad;
+      const sx = (x: number) => PAD.left + ((x - range[0]) / (range[1] - range[0] || 1)) * (W - PAD.left - PAD.right);
+      const sy = (y: number) => H - PAD.bottom - ((y - lo) / (hi - lo)) * (H - PAD.top - PAD.bottom);
+      const key = `${range}:${lo.toFixed(3)}:${hi.toFixed(3)}:${marks}`;
+      if (key !== gridKey) {
+        gridKey = key;
+        const ticks = [range[0], (range[0] + range[1]) / 2, range[1], ...marks];
+        const labels = [0, 1].map((y) => {
+          const text = svg('text', { x: 4, y: sy(y) + 4, class: 'tick' });
+          text.textContent = String(y);
+          return text;
+        });
+        const tLabels = [range[0], range[1]].map((x) => {
+          const text = svg('text', { x: sx(x) - 4, y: H - 8, class: 'tick' });
+          text.textContent = formatNumber(x);
+          return text;
+        });
+        grid.replaceChildren(
+          svg('path', { class: 'grid-lines', d: ticks.map((x) => `M${sx(x).toFixed(1)} ${PAD.top}V${H - PAD.bottom}`).join('') }),
+          svg('path', { class: 'axis-lines', d: `M${PAD.left} ${sy(0).toFixed(1)}H${W - PAD.right}M${PAD.left} ${sy(1).toFixed(1)}H${W - PAD.right}` }),
+          ...labels,
+          ...tLabels,
+        );
+      }
+      while (lines.children.length < series.length) lines.append(svg('path'));
+      while (lines.children.length > series.length) lines.lastChild!.remove();
+      series.forEach((s, i) => {
+        const path = lines.children[i]!;
+        setAttr(path, 'class', `fn-line g${s.color % 4}`);
+        path.setAttribute('d', s.points.map((p, j) => `${j ? 'L' : 'M'}${sx(p[0]!).toFixed(1)} ${sy(p[1]!).toFixed(1)}`).join(''));
+      });
+      const x = sx(t);
+      setAttr(cursor, 'x1', x.toFixed(1));
+      setAttr(cursor, 'x2', x.toFixed(1));
+      return { sx, sy };
+    },
+    dots,
+  };
+}
+
+function createBlending(root: HTMLElement, ctx: ViewContext) {
+  const plot = createPlot(root, 'Blending functions');
+  const list = el('ul', { className: 'weights', attrs: { 'data-role': 'weights' } });
+  const sum = el('p', { className: 'weight-sum', attrs: { 'data-role': 'weight-sum' } });
+  const alt = el('p', { className: 'visually-hidden' });
+  root.append(list, sum, alt);
+  const items: { li: HTMLLIElement; tex: HTMLSpanElement; value: HTMLSpanElement }[] = [];
+  return {
+    update(model: LessonModel) {
+      const b = model.blending;
+      if (!b) return;
+      const series: Series[] = [
+        ...b.functions.map((f) => ({ label: f.label, color: f.color, points: samplePolynomial(f.coefficients) })),
+        ...(b.sampled ?? []),
+      ];
+      const { sx, sy } = plot.draw(series, b.range, b.t, b.marks);
+      while (plot.dots.children.length < b.weights.length) plot.dots.append(svg('circle', { r: 5 }));
+      while (plot.dots.children.length > b.weights.length) plot.dots.lastChild!.remove();
+      b.weights.forEach((w, i) => {
+        const dot = plot.dots.children[i]!;
+        setAttr(dot, 'class', `fn-dot g${(series[i]?.color ?? i) % 4}`);
+        setAttr(dot, 'cx', sx(b.t).toFixed(1));
+        setAttr(dot, 'cy', sy(w).toFixed(1));
+      });
+      const labels = [...b.functions.map((f) => ({ label: f.label, tex: f.tex, color: f.color })), ...(b.sampled ?? []).map((s) => ({ label: s.label, tex: '', color: s.color }))];
+      while (items.length < labels.length) {
+        const tex = el('span', { className: 'w-tex' });
+        const value = el('span', { className: 'w-value' });
+        const li = el('li', {}, tex, value);
+        const index = items.length;
+        li.tabIndex = 0;
+        li.addEventListener('focus', () => ctx.highlight(labels[index]?.color ?? index));
+        li.addEventListener('blur', () => ctx.highlight(null));
+        list.append(li);
+        items.push({ li, tex, value });
+      }
+      items.forEach((it, i) => {
+        it.li.hidden = i >= labels.length;
+        const l = labels[i];
+        if (!l) return;
+        it.li.className = `g${l.color % 4}`;
+        renderTeX(it.tex, l.tex ? `${l.label}(t) = ${l.tex}` : l.label, false);
+        setText(it.value, ` = ${formatNumber(b.weights[i] ?? NaN, 3)}`);
+      });
+      const total = b.weights.reduce((s, w) => s + w, 0);
+      setText(sum, `Sum of the weights at t = ${formatNumber(b.t, 2)}: ${formatNumber(total, 6)}`);
+      setText(alt, `${b.title}. ${b.functions.map((f) => `${f.label}(t) = ${f.text}`).join('; ')}.`);
+    },
+  };
+}
+
+function createPerAxis(root: HTMLElement) {
+  const plot = createPlot(root, 'Coordinates against t');
+  const legend = el('ul', { className: 'weights' });
+  root.append(legend);
+  return {
+    update(model: LessonModel) {
+      const p = model.perAxis;
+      if (!p) return;
+      plot.draw(p.axes.map((a) => ({ label: a.name, color: a.color, points: a.polyline })), p.range, p.t);
+      legend.replaceChildren(...p.axes.map((a) => el('li', { className: `g${a.color % 4}`, text: `${a.name}(t)` })));
+    },
+  };
+}
+
+function createNotes(root: HTMLElement) {
+  const badges = el('ul', { className: 'badges', attrs: { 'data-role': 'badges' } });
+  const warning = el('p', { className: 'warning', attrs: { role: 'status' } });
+  const table = el('table', { className: 'facts' });
+  const notes = el('ul', { className: 'notes' });
+  root.append(badges, warning, table, notes);
+  return {
+    update(model: LessonModel) {
+      badges.replaceChildren(
+        ...(model.badges ?? []).map((b) =>
+          el('li', { className: `badge ${b.on ? 'on' : 'off'}`, attrs: { 'data-badge': b.label, 'data-on': String(b.on), title: b.detail } }, el('strong', { text: b.label }), ` ${b.on ? '✓ holds' : '✗ broken'} `, el('span', { className: 'badge-detail', text: b.detail })),
+        ),
+      );
+      setText(warning, model.warning ?? '');
+      warning.hidden = !model.warning;
+      if (model.table) {
+        table.replaceChildren(
+          el('thead', {}, el('tr', {}, ...model.table.head.map((h) => el('th', { text: h, attrs: { scope: 'col' } })))),
+          el('tbody', {}, ...model.table.rows.map((r) => el('tr', {}, ...r.map((c, i) => (i === 0 ? el('th', { text: c, attrs: { scope: 'row' } }) : el('td', { text: c })))))),
+        );
+      }
+      table.hidden = !model.table;
+      notes.replaceChildren(...(model.notes ?? []).map((n) => el('li', { text: n })));
+    },
+  };
+}
+
+defineView('blending', 'Blending functions', createBlending);
+defineView('per-axis', 'Coordinates against t', (root) => createPerAxis(root));
+defineView('notes', 'What the numbers say', (root) => createNotes(root));
