@@ -1,0 +1,46 @@
+import { test as base, expect, type Page } from '@playwright/test';
+
+/** Every page collects console errors and uncaught exceptions; a test fails if any appear. */
+export const test = base.extend<{ errors: string[] }>({
+  errors: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(e.message));
+    await use(errors);
+    expect(errors, 'console errors and uncaught exceptions').toEqual([]);
+  },
+});
+
+export { expect };
+
+/** Opens a lesson with a clean saved state. */
+export async function openLesson(page: Page, id: string): Promise<void> {
+  await page.goto('./');
+  await page.evaluate(() => localStorage.clear());
+  await page.goto(`./#/${id}`);
+  await expect(page.locator(`[data-lesson="${id}"]`)).toBeVisible();
+}
+
+/** The exact coefficient strings the coefficients view shows, per axis: { x: [a,b,c,d], … }. */
+export async function shownCoefficients(page: Page): Promise<Record<string, string[]>> {
+  return page.locator('[data-view="coefficients"] td[data-axis]').evaluateAll((cells) => {
+    const out: Record<string, string[]> = {};
+    for (const c of cells as HTMLElement[]) (out[c.dataset.axis!] ??= []).push(c.dataset.value!);
+    return out;
+  });
+}
+
+/** Drags a handle (by data-id) by a world-independent pixel offset. */
+export async function dragHandle(page: Page, id: string, dx: number, dy: number): Promise<void> {
+  const handle = page.locator(`[data-view="curve"] .handle[data-id="${id}"] .handle-dot`);
+  await handle.scrollIntoViewIfNeeded();
+  const box = (await handle.boundingBox())!;
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) await page.mouse.move(x + (dx * i) / 8, y + (dy * i) / 8);
+  await page.mouse.up();
+}

@@ -1,0 +1,112 @@
+import { cubicCoefficientsExact } from '../../src/core';
+import { dragHandle, expect, openLesson, shownCoefficients, test } from './fixtures';
+
+const COEFFICIENT_AXES = ['x', 'y'] as const;
+
+/** What the core says the coefficients are for the geometry currently in the table. */
+async function coreCoefficients(page: import('@playwright/test').Page) {
+  const values = await page.locator('[data-view="curve"] .coords input').evaluateAll((inputs) =>
+    (inputs as HTMLInputElement[]).map((i) => ({ row: Number(i.dataset.row), axis: Number(i.dataset.axis), value: i.value })),
+  );
+  const out: Record<string, string[]> = {};
+  COEFFICIENT_AXES.forEach((name, k) => {
+    const g = [0, 1, 2, 3].map((row) => values.find((v) => v.row === row && v.axis === k)!.value);
+    out[name] = cubicCoefficientsExact('hermite', g).map(String);
+  });
+  return out;
+}
+
+test.describe('Hermite lesson', () => {
+  test('opens on the lecture example: X(t) = 3t³ − 5t² + t + 3, Y(t) = t³ − t² + 2', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    expect(await shownCoefficients(page)).toEqual({ x: ['3', '-5', '1', '3'], y: ['1', '-1', '0', '2'] });
+    await expect(page.locator('[data-view="coefficients"] [data-role="polynomial"][data-axis="x"]')).toHaveAttribute('aria-label', 'X(t) = 3t^3 - 5t^2 + t + 3');
+    await expect(page.locator('[data-view="basis-matrix"]')).toContainText('−3');
+  });
+
+  test('typing a value updates the coefficients to the core’s exact values', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const field = page.getByRole('textbox', { name: "P'(0) x" });
+    await field.fill('-1/2');
+    await field.press('Enter');
+    await expect.poll(() => shownCoefficients(page)).toEqual({ x: cubicCoefficientsExact('hermite', [3, 2, '-1/2', 0]).map(String), y: ['1', '-1', '0', '2'] });
+    expect((await shownCoefficients(page)).x).toEqual(['3/2', '-2', '-1/2', '3']);
+  });
+
+  test('bad input gets a message beside the field and the last good curve stays', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const field = page.getByRole('textbox', { name: 'P(1) y' });
+    await field.fill('2..5');
+    await field.press('Enter');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.field-error')).toContainText('is not a number');
+    await expect(field).toHaveValue('2..5');
+    expect(await shownCoefficients(page)).toEqual({ x: ['3', '-5', '1', '3'], y: ['1', '-1', '0', '2'] });
+    await expect(page.locator('[data-lesson]')).not.toContainText('NaN');
+    await field.fill('3');
+    await field.press('Enter');
+    await expect(page.locator('.field-error')).toHaveCount(0);
+  });
+
+  test('dragging a point changes the coefficients to exactly the core’s values', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    await dragHandle(page, 'p1', 60, -40);
+    await expect.poll(async () => (await shownCoefficients(page)).x).not.toEqual(['3', '-5', '1', '3']);
+    expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page));
+    await dragHandle(page, 'd0', -30, 50);
+    expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page));
+  });
+
+  test('the keyboard moves a focused point (arrows, Shift for larger steps)', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const handle = page.locator('[data-view="curve"] .handle[data-id="p0"]');
+    await handle.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(handle).toHaveAttribute('aria-valuetext', 'P(0): x 3.1, y 2');
+    await page.keyboard.press('Shift+ArrowUp');
+    await expect(handle).toHaveAttribute('aria-valuetext', 'P(0): x 3.1, y 3');
+    await expect(page.getByRole('textbox', { name: 'P(0) x' })).toHaveValue('3.1');
+    expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page));
+  });
+
+  test('the t-slider moves the marker along the curve', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const marker = page.locator('[data-role="t-marker"]');
+    const before = await marker.boundingBox();
+    await page.locator('[data-role="t-slider"]').fill('0');
+    await expect(page.locator('[data-role="t-readout"]')).toContainText('P(t) = (3, 2)');
+    const after = await marker.boundingBox();
+    expect(after!.x).not.toBeCloseTo(before!.x, 0);
+    await page.locator('[data-role="t-slider"]').fill('1');
+    await expect(page.locator('[data-role="t-readout"]')).toContainText('P(t) = (2, 2)');
+  });
+
+  test('the derivation shows the row reduction ending in the basis matrix', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    await page.locator('[data-role="derive"]').click();
+    const steps = page.locator('[data-role="derivation"] li');
+    expect(await steps.count()).toBeGreaterThan(3);
+    await expect(steps.last()).toContainText('M = C⁻¹R');
+  });
+
+  test('state survives a reload; Reset restores the lecture’s numbers', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const field = page.getByRole('textbox', { name: 'P(0) x' });
+    await field.fill('4');
+    await field.press('Enter');
+    await expect.poll(async () => (await shownCoefficients(page)).x).toEqual(['5', '-8', '1', '4']);
+    await page.waitForTimeout(400);
+    await page.reload();
+    await expect.poll(async () => (await shownCoefficients(page)).x).toEqual(['5', '-8', '1', '4']);
+    await page.locator('[data-role="reset"]').click();
+    await expect.poll(async () => (await shownCoefficients(page)).x).toEqual(['3', '-5', '1', '3']);
+  });
+});
