@@ -24,11 +24,20 @@ export type ViewName =
   | 'per-axis'
   | 'notes';
 
-export type Control =
+export type Control = (
   | { type: 'range'; key: string; label: string; min: number; max: number; step: number }
   | { type: 'toggle'; key: string; label: string }
   | { type: 'select'; key: string; label: string; choices: { value: string; label: string }[] }
-  | { type: 'button'; label: string; action: (state: LessonState) => LessonState };
+  | { type: 'button'; label: string; action: (state: LessonState) => LessonState }
+  /**
+   * A typed field (a knot vector, a list): `value` is what it shows, `commit` the state it asks
+   * for; a SplineError from commit or a message from validate appears beside the field.
+   */
+  | { type: 'text'; key: string; label: string; value: (state: LessonState) => string; commit: (state: LessonState, text: string) => LessonState }
+) & {
+  /** Show the control only in some states (e.g. a mode's own settings). */
+  shownWhen?: (state: LessonState) => boolean;
+};
 
 export interface LessonDefinition {
   id: string;
@@ -43,6 +52,8 @@ export interface LessonDefinition {
   /** State → everything the views show, computed by the maths core. */
   derive: (state: LessonState) => LessonModel;
   views: ViewName[];
+  /** Panel headings where the generic one would mislead (Lagrange has no constraint matrix). */
+  viewTitles?: Partial<Record<ViewName, string>>;
   controls?: Control[];
   /** Where a dragged handle with this id puts the state. */
   moveHandle?: (state: LessonState, id: string, position: number[]) => LessonState;

@@ -2,7 +2,7 @@
  * The app around the lessons: table of contents, previous/next, the hash route `#/<id>`,
  * and the one-way pipeline inputs → state → derive (core) → views for the open lesson.
  */
-import { allLessons, getLesson, type Control, type LessonDefinition, type LessonState } from './lesson';
+import { allLessons, getLesson, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
 import type { LessonModel } from './model/types';
 import { clearState, loadState, saveState } from './persist';
 import { Store } from './store';
@@ -34,6 +34,13 @@ export function reportInvalid(where: HTMLElement, message: string | null): void 
 }
 
 function controlNode(control: Control, store: Store<LessonState>, lesson: LessonDefinition, status: HTMLElement): HTMLElement {
+  const node = controlElement(control, store, lesson, status);
+  const shownWhen = control.shownWhen;
+  if (shownWhen) store.subscribe((s) => (node.hidden = !shownWhen(s)));
+  return node;
+}
+
+function controlElement(control: Control, store: Store<LessonState>, lesson: LessonDefinition, status: HTMLElement): HTMLElement {
   const set = (key: string, value: number | boolean | string) => {
     const state = store.state;
     store.set({ ...state, options: { ...state.options, [key]: value } });
@@ -62,6 +69,28 @@ function controlNode(control: Control, store: Store<LessonState>, lesson: Lesson
       select.addEventListener('change', () => set(control.key, select.value));
       store.subscribe((s) => (select.value = String(s.options[control.key])));
       return el('label', { className: 'control' }, `${control.label} `, select);
+    }
+    case 'text': {
+      const input = el('input', { attrs: { type: 'text', spellcheck: 'false', 'data-option': control.key } });
+      const commit = () => {
+        let next: LessonState;
+        try {
+          next = control.commit(store.state, input.value);
+        } catch (err) {
+          reportInvalid(input, (err as Error).message);
+          return;
+        }
+        const problem = lesson.validate?.(next) ?? null;
+        reportInvalid(input, problem);
+        if (!problem) store.set(next);
+      };
+      input.addEventListener('change', commit);
+      input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
+      store.subscribe((s) => {
+        // Leave a field the student is typing in, or one showing a refused value, as it is.
+        if (document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = control.value(s);
+      });
+      return el('label', { className: 'control control-text' }, `${control.label} `, input);
     }
     case 'button': {
       const button = el('button', { className: 'btn', text: control.label, attrs: { type: 'button' } });
@@ -117,10 +146,10 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     reportInvalid,
   };
   const names = options.only ? lesson.views.filter((v) => options.only!.includes(v)) : lesson.views;
-  const views: ViewInstance[] = names.map((name) => {
+  const views: { panel: HTMLElement; name: ViewName; view: ViewInstance }[] = names.map((name) => {
     const panel = el('div');
     grid.append(panel);
-    return createView(name, panel, ctx);
+    return { panel, name, view: createView(name, panel, ctx) };
   });
 
   let good: { state: LessonState; model: LessonModel } | null = null;
@@ -136,12 +165,29 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     }
     if (good && status.textContent?.startsWith('That change')) status.textContent = '';
     good = { state, model };
-    for (const v of views) v.update(model, state);
+    for (const { panel, name, view } of views) {
+      // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
+      panel.hidden = !hasPart(model, name);
+      if (!panel.hidden) view.update(model, state);
+    }
     if (options.persist !== false) saveState(lesson.id, state);
   };
   store.subscribe(render);
   store.flush();
   return { root, store, dispose: () => store.dispose() };
+}
+
+function hasPart(model: LessonModel, view: ViewName): boolean {
+  switch (view) {
+    case 'curve': return Boolean(model.scene);
+    case 'equations': return Boolean(model.system || model.equations?.length);
+    case 'constraint-matrix':
+    case 'basis-matrix':
+    case 'coefficients': return Boolean(model.system);
+    case 'blending': return Boolean(model.blending);
+    case 'per-axis': return Boolean(model.perAxis);
+    case 'notes': return Boolean(model.badges?.length || model.notes?.length || model.table || model.warning);
+  }
 }
 
 function toc(current: string | null): HTMLElement {

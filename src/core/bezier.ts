@@ -1,5 +1,7 @@
 import { SplineError, requireFinite } from './errors';
 import { checkPoints, lerpPoint, scalePoint, subPoint, type Point } from './points';
+import { mulPoly, padPoly } from './polynomial';
+import { ONE, Rational } from './rational';
 
 /** Binomial coefficient C(n, k) as a float (exact for the degrees used here). */
 export function binomial(n: number, k: number): number {
@@ -12,6 +14,17 @@ export function binomial(n: number, k: number): number {
 /** Bernstein polynomial B(i, n)(t) = C(n, i) tⁱ (1 − t)ⁿ⁻ⁱ, a Bézier blending function. */
 export function bernstein(n: number, i: number, t: number): number {
   return binomial(n, i) * t ** i * (1 - t) ** (n - i);
+}
+
+/** B(i, n) expanded in powers of t, exactly, highest first (n + 1 coefficients). */
+export function bernsteinPolynomial(n: number, i: number): Rational[] {
+  if (!Number.isInteger(n) || n < 0 || !Number.isInteger(i) || i < 0 || i > n) {
+    throw new SplineError('bad-argument', `Bernstein B(${i}, ${n}) needs whole numbers with 0 ≤ i ≤ n.`);
+  }
+  let p: Rational[] = [Rational.of(BigInt(binomial(n, i)))];
+  for (let k = 0; k < i; k++) p = mulPoly(p, [ONE, Rational.of(0n)]);
+  for (let k = 0; k < n - i; k++) p = mulPoly(p, [ONE.neg(), ONE]);
+  return padPoly(p, n + 1);
 }
 
 /**

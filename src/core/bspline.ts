@@ -1,3 +1,4 @@
+import { continuityAtJoin, type JoinContinuity } from './continuity';
 import { SplineError, requireFinite, requireFiniteAll } from './errors';
 import { checkPoints, lerpPoint, type Point } from './points';
 
@@ -124,4 +125,80 @@ export function insertKnot(
   // Points s−p+1 … s were blended above; the old point s and all after it shift one slot on.
   const newKnots = [...knots.slice(0, s + 1), t, ...knots.slice(s + 1)];
   return { points: out, knots: newKnots };
+}
+
+/** One non-empty knot span of the domain as a polynomial piece. */
+export interface BsplinePiece {
+  /** Span index s: knots[s] ≤ t < knots[s+1]; control points s−p … s shape this piece. */
+  span: number;
+  start: number;
+  end: number;
+  /** Per-axis power coefficients, highest first, in u = (t − start)/(end − start) ∈ [0, 1]. */
+  coefficients: number[][];
+}
+
+/** p(u)·(c0 + c1·u), polynomials lowest power first. */
+function mulLinear(p: readonly number[], c0: number, c1: number): number[] {
+  return Array.from({ length: p.length + 1 }, (_, k) => c0 * (p[k] ?? 0) + c1 * (p[k - 1] ?? 0));
+}
+
+/**
+ * The curve span by span in power form: de Boor's recursion run on polynomials instead of
+ * numbers (each blend weight is linear in u), so every piece is exact, not a fit.
+ */
+export function bsplinePieces(points: readonly Point[], knots: readonly number[], degree: number): BsplinePiece[] {
+  checkPoints(points, degree + 1);
+  checkKnots(knots, degree, points.length);
+  const pieces: BsplinePiece[] = [];
+  for (let s = degree; s < knots.length - degree - 1; s++) {
+    const start = knots[s]!;
+    const end = knots[s + 1]!;
+    if (!(end > start)) continue;
+    const h = end - start;
+    const d = Array.from({ length: degree + 1 }, (_, j) => points[j + s - degree]!.map((x) => [x]));
+    for (let r = 1; r <= degree; r++) {
+      for (let j = degree; j >= r; j--) {
+        const i = j + s - degree;
+        const denom = knots[i + degree - r + 1]! - knots[i]!;
+        // alpha(u) = (start + u·h − knots[i]) / denom, linear in u.
+        const a0 = denom === 0 ? 0 : (start - knots[i]!) / denom;
+        const a1 = denom === 0 ? 0 : h / denom;
+        d[j] = d[j]!.map((axis, k) => {
+          const left = mulLinear(d[j - 1]![k]!, 1 - a0, -a1);
+          const right = mulLinear(axis, a0, a1);
+          return left.map((x, m) => x + right[m]!);
+        });
+      }
+    }
+    const coefficients = d[degree]!.map((poly) => [...poly].reverse());
+    pieces.push({ span: s, start, end, coefficients });
+  }
+  return pieces;
+}
+
+/** Continuity of the curve where two consecutive pieces meet. */
+export interface KnotJoin {
+  t: number;
+  /** How many knots sit at t. */
+  multiplicity: number;
+  continuity: JoinContinuity;
+}
+
+/**
+ * Continuity at every interior knot of the domain. Both pieces are written in the left span's
+ * unit before comparing, so equal derivatives in u mean equal derivatives in t: generically
+ * Cᵖ⁻ᵐ at a knot of multiplicity m.
+ */
+export function bsplineJoins(points: readonly Point[], knots: readonly number[], degree: number): KnotJoin[] {
+  const pieces = bsplinePieces(points, knots, degree);
+  return pieces.slice(1).map((b, k) => {
+    const a = pieces[k]!;
+    const ratio = (a.end - a.start) / (b.end - b.start);
+    const rescaled = b.coefficients.map((axis) => axis.map((c, m) => c * ratio ** (axis.length - 1 - m)));
+    return {
+      t: b.start,
+      multiplicity: knots.filter((x) => x === b.start).length,
+      continuity: continuityAtJoin(a.coefficients, rescaled),
+    };
+  });
 }

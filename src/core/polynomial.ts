@@ -70,6 +70,20 @@ export function derivativeFloat(p: readonly number[]): number[] {
   return n <= 0 ? [0] : p.slice(0, n).map((c, i) => c * (n - i));
 }
 
+/** Coefficients of q(s) = p(t0 + (t1 − t0)·s): the same polynomial on a parameter rescaled to [0, 1]. */
+export function rescalePoly(p: readonly number[], t0: number, t1: number): number[] {
+  const h = t1 - t0;
+  let q = [0];
+  for (const c of p) {
+    // q ← q·(t0 + h·s) + c
+    const next = [...q.map((x) => x * h), 0];
+    q.forEach((x, i) => (next[i + 1]! += x * t0));
+    next[next.length - 1]! += c;
+    q = next;
+  }
+  return q.slice(q.length - p.length);
+}
+
 export function toFloatPoly(p: ExactPoly): number[] {
   return p.map((c) => c.toNumber());
 }

@@ -7,6 +7,8 @@ import {
   barycentricEval,
   barycentricWeights,
   bernstein,
+  bernsteinPolynomial,
+  basisMatrixExact,
   bezierPoint,
   bezierPointBernstein,
   bsplineBasis,
@@ -140,6 +142,18 @@ describe('Bézier', () => {
         let sum = 0;
         for (let i = 0; i <= n; i++) sum += bernstein(n, i, t);
         expect(near(sum, 1, 1e-12)).toBe(true);
+      }),
+    );
+  });
+
+  it('expanded Bernstein polynomials are the Bézier basis matrix columns, and evaluate to bernstein()', () => {
+    const m = basisMatrixExact('bezier');
+    [0, 1, 2, 3].forEach((j) => expect(bernsteinPolynomial(3, j).map(String)).toEqual(m.map((row) => row[j])));
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 9 }), fc.integer({ min: 0, max: 9 }), fc.integer({ min: 0, max: 16 }), (n, i, k) => {
+        fc.pre(i <= n);
+        const t = k / 16;
+        expect(near(evalPolyExact(bernsteinPolynomial(n, i), rational(t)).toNumber(), bernstein(n, i, t), 1e-12)).toBe(true);
       }),
     );
   });

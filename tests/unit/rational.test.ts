@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { Rational, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
+import { Rational, rescalePoly, evalPoly, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
 
 fc.configureGlobal({ seed: 20261214, numRuns: 200 });
 
@@ -42,6 +42,17 @@ describe('polynomials', () => {
       }),
     );
   });
+  it('rescaling the parameter keeps the values: q(s) = p(t0 + (t1 − t0)s)', () => {
+    fc.assert(
+      fc.property(fc.array(fc.integer({ min: -9, max: 9 }), { minLength: 1, maxLength: 7 }), fc.integer({ min: -3, max: 3 }), fc.integer({ min: 1, max: 5 }), fc.integer({ min: 0, max: 8 }), (p, t0, span, k) => {
+        const s = k / 8;
+        const q = rescalePoly(p, t0, t0 + span);
+        expect(q.length).toBe(p.length);
+        expect(evalPoly(q, s)).toBeCloseTo(evalPoly(p, t0 + span * s), 6);
+      }),
+    );
+  });
+
   it('typesets with exact fractions', () => {
     expect(polyToTeX(exactPoly(['1/2', '-1/2', 1]))).toBe('\\frac{1}{2}t^{2} - \\frac{1}{2}t + 1');
     expect(polyToText(exactPoly(['1/2', '-1/2', 1]))).toBe('1/2 t^2 - 1/2 t + 1');

@@ -1,2 +1,6 @@
 // Registers every lesson (each file calls defineLesson). Order on screen comes from `order`.
 import './hermite';
+import './catmull-rom';
+import './bezier';
+import './continuity';
+import './lagrange';

@@ -32,16 +32,25 @@ export function curveSamples(segments: readonly (readonly (readonly number[])[])
   });
 }
 
-/** x(t), y(t), (z(t)) of a piecewise curve over its global parameter, for the per-axis view. */
-export function perAxisModel(segments: readonly (readonly (readonly number[])[])[], t: number, perSegment = 48): PerAxisModel {
+/**
+ * x(t), y(t), (z(t)) of a piecewise curve for the per-axis view. Segment s is a polynomial
+ * in its local parameter on [0, 1], plotted over its share of `range` (default [0, n]).
+ */
+export function perAxisModel(
+  segments: readonly (readonly (readonly number[])[])[],
+  t: number,
+  range: [number, number] = [0, segments.length],
+  perSegment = 48,
+): PerAxisModel {
   const dim = segments[0]?.length ?? 0;
+  const h = (range[1] - range[0]) / segments.length;
   const axes = Array.from({ length: dim }, (_, k) => ({
     name: AXIS_NAMES[k]!,
     color: k,
     polyline: segments.flatMap((seg, s) => {
-      const flat = sampleCubic([[1, s], [...seg[k]!]], perSegment);
+      const flat = sampleCubic([[h, range[0] + h * s], [...seg[k]!]], perSegment);
       return Array.from({ length: perSegment }, (_, i) => [flat[2 * i]!, flat[2 * i + 1]!]);
     }),
   }));
-  return { axes, range: [0, segments.length], t };
+  return { axes, range, t };
 }

@@ -59,6 +59,9 @@ function segmentPath(f: Frame, segment: readonly (readonly number[])[], projecti
   return d;
 }
 
+/** Geometry entries 0–3 have their own colour; anything else is drawn neutral. */
+const geometryClass = (color: number) => (color >= 0 && color < 4 ? `g${color}` : 'gn');
+
 function describeHandle(h: Handle, projection: [number, number]): string {
   const coords = h.kind === 'tangent' && h.anchor ? h.position.map((x, k) => x - h.anchor![k]!) : h.position;
   return `${h.label}: ${coords.map((x, k) => `${AXIS_NAMES[k] ?? k} ${formatNumber(x)}`).join(', ')}` +
@@ -167,7 +170,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   function handleNode(h: Handle): SVGGElement {
     let g = handleNodes.get(h.id);
     if (g) return g;
-    g = svg('g', { class: `handle handle-${h.kind} g${h.color % 4}`, tabindex: 0, role: 'slider', 'data-id': h.id, 'aria-roledescription': 'draggable point' });
+    g = svg('g', { class: `handle handle-${h.kind} ${geometryClass(h.color)}`, tabindex: 0, role: 'slider', 'data-id': h.id, 'aria-roledescription': 'draggable point' });
     const line = svg('line', { class: 'handle-stem' });
     const hit = svg('circle', { class: 'handle-hit', r: 16 });
     const dot = svg('circle', { class: 'handle-dot', r: h.kind === 'tangent' ? 6 : 8 });
@@ -186,9 +189,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const py = cur.position[projection[1]]! + d[1] * step;
       move(h.id, [Number(px.toFixed(6)), Number(py.toFixed(6))]);
     });
-    g.addEventListener('focus', () => ctx.highlight(h.color));
+    g.addEventListener('focus', () => ctx.highlight(h.color < 4 ? h.color : null));
     g.addEventListener('blur', () => ctx.highlight(null));
-    g.addEventListener('pointerenter', () => ctx.highlight(h.color));
+    g.addEventListener('pointerenter', () => ctx.highlight(h.color < 4 ? h.color : null));
     g.addEventListener('pointerleave', () => ctx.highlight(null));
     handleNodes.set(h.id, g);
     handleLayer.append(g);
@@ -279,7 +282,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     markerLayer.replaceChildren();
     if (!scene.marker) return;
     const [x, y] = project(scene.marker.point);
-    const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]!));
+    // The velocity is drawn at a third of its length: a cubic's speed is about three times its
+    // chord, and the full arrow would leave the plot.
+    const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]! / 3));
     markerLayer.append(
       svg('line', { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' }),
       svg('circle', { cx: x, cy: y, r: 7, class: 'marker-dot', 'data-role': 't-marker' }),
@@ -299,6 +304,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const g = handleNode(h);
       const [x, y] = project(h.position);
       setAttr(g, 'transform', `translate(${x.toFixed(2)} ${y.toFixed(2)})`);
+      setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${selected === h.id ? ' selected' : ''}`);
       setAttr(g, 'aria-label', h.label);
       setAttr(g, 'aria-valuenow', formatNumber(h.position[projection[0]]!));
       setAttr(g, 'aria-valuetext', describeHandle(h, projection));
@@ -428,7 +434,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       setAttr(tInput, 'max', tMax);
       if (document.activeElement !== tInput || tInput.value !== String(state.t)) tInput.value = String(state.t);
       setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(state.t)}`);
-      setText(tReadout, scene.marker ? `t = ${formatNumber(state.t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)}` : `t = ${formatNumber(state.t, 2)}`);
+      setText(tReadout, scene.marker ? `t = ${formatNumber(state.t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(state.t, 2)}`);
       tRow.hidden = !scene.marker;
     },
   };

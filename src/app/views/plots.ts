@@ -2,7 +2,7 @@
  * Function plots against t: the blending (basis) functions with a cursor at the current t,
  * and x(t), y(t), z(t) per axis. Both draw polylines the core sampled or coefficients it solved.
  */
-import { sampleCubic } from '../../core';
+import { rescalePoly, sampleCubic } from '../../core';
 import { formatNumber } from '../format';
 import { renderTeX } from '../tex';
 import type { LessonModel } from '../model/types';
@@ -18,9 +18,9 @@ interface Series {
   points: number[][];
 }
 
-/** Samples a blending polynomial over t ∈ [0, 1] as [t, value] pairs, with the core's sampler. */
-function samplePolynomial(coefficients: readonly number[], count = 97): number[][] {
-  const flat = sampleCubic([[1, 0], [...coefficients]], count);
+/** Samples a blending polynomial over [t0, t1] as [t, value] pairs, with the core's sampler. */
+function samplePolynomial(coefficients: readonly number[], [t0, t1]: [number, number], count = 97): number[][] {
+  const flat = sampleCubic([[t1 - t0, t0], rescalePoly(coefficients, t0, t1)], count);
   const out: number[][] = [];
   for (let i = 0; i < count; i++) out.push([flat[2 * i]!, flat[2 * i + 1]!]);
   return out;
@@ -95,7 +95,7 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
       const b = model.blending;
       if (!b) return;
       const series: Series[] = [
-        ...b.functions.map((f) => ({ label: f.label, color: f.color, points: samplePolynomial(f.coefficients) })),
+        ...b.functions.map((f) => ({ label: f.label, color: f.color, points: samplePolynomial(f.coefficients, b.range) })),
         ...(b.sampled ?? []),
       ];
       const { sx, sy } = plot.draw(series, b.range, b.t, b.marks);

@@ -31,7 +31,7 @@ export function createView(name: ViewName, root: HTMLElement, ctx: ViewContext):
   root.classList.add('panel', `panel-${name}`);
   const heading = document.createElement('h2');
   heading.className = 'panel-title';
-  heading.textContent = view.title;
+  heading.textContent = ctx.lesson.viewTitles?.[name] ?? view.title;
   root.append(heading);
   return view.factory(root, ctx);
 }

@@ -1,0 +1,144 @@
+import {
+  defaultNodes,
+  evalPoly,
+  lagrangeBasisExact,
+  lagrangeExact,
+  lebesgueConstant,
+  polyToTeX,
+  polyToText,
+  rescalePoly,
+  derivativeAt,
+  pointAt,
+  type Rational,
+} from '../../core';
+import { AXIS_NAMES, formatNumber } from '../format';
+import { defineLesson, withPoint, type LessonState } from '../lesson';
+import { exactValue } from '../model/cubic';
+import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
+import type { BlendingModel, Handle } from '../model/types';
+import { fractionTeX, geometryTeX } from '../tex';
+
+const MIN_POINTS = 2;
+const MAX_POINTS = 25;
+/** Above this many points the step-by-step TeX gets too long to read; the sum is still shown. */
+const MAX_STEPS_SHOWN = 6;
+const ILL_CONDITIONED = 100;
+
+const PROJECTIONS: Record<string, [number, number]> = { xy: [0, 1], xz: [0, 2], yz: [1, 2] };
+
+function axisIndex(state: LessonState): number {
+  return Math.max(0, AXIS_NAMES.indexOf(String(state.options.axis) as (typeof AXIS_NAMES)[number]));
+}
+
+function addPoint(state: LessonState): LessonState {
+  if (state.points.length >= MAX_POINTS) return state;
+  const last = state.points[state.points.length - 1]!;
+  return { ...state, points: [...state.points, last.map((x, k) => (k === 0 ? x + 1 : x))] };
+}
+
+function removePoint(state: LessonState): LessonState {
+  if (state.points.length <= MIN_POINTS) return state;
+  const points = state.points.slice(0, -1);
+  return { ...state, points, t: Math.min(state.t, points.length - 1) };
+}
+
+/** Π_{j≠i}(t − j) / Π_{j≠i}(i − j) with the node numbers written in. */
+function basisFormulaTeX(nodes: readonly number[], i: number): string {
+  const others = nodes.filter((_, j) => j !== i);
+  const num = others.map((j) => (j === 0 ? 't' : `(t - ${j})`)).join('');
+  const den = others.map((j) => `(${nodes[i]} - ${j})`).join('');
+  return `\\frac{${num}}{${den}}`;
+}
+
+function stepsTeX(values: readonly Rational[], nodes: readonly number[], basis: readonly Rational[][], axis: string): { label: string; tex: string }[] {
+  const steps = basis.map((li, i) => {
+    const checks = nodes.map((n) => `L_{${i}}(${n}) = ${evalPoly(li.map((c) => c.toNumber()), n) === 0 ? 0 : 1}`).join(',\\;');
+    return {
+      label: `Step ${i + 1}`,
+      tex: `\\begin{gathered} \\text{Step ${i + 1}: } ${geometryTeX(i % 4, `L_{${i}}(t) = ${basisFormulaTeX(nodes, i)} = ${polyToTeX(li)}`)} \\\\ ${checks} \\end{gathered}`,
+    };
+  });
+  const sum = values.map((v, i) => `${fractionTeX(v.toString())}\\,${geometryTeX(i % 4, `L_{${i}}(t)`)}`).join(' + ').replace(/\+ -/g, '- ');
+  steps.push({ label: `Step ${basis.length + 1}`, tex: `\\text{Step ${basis.length + 1}: } ${axis}(t) = ${sum} = ${polyToTeX(lagrangeExact(values, nodes))}` });
+  return steps;
+}
+
+function basisBlending(basis: readonly Rational[][], nodes: readonly number[], t: number): BlendingModel {
+  const functions = basis.map((li, i) => {
+    const coefficients = li.map((c) => c.toNumber());
+    return { label: `L_{${i}}`, color: i % 4, coefficients, tex: polyToTeX(li), text: polyToText(li) };
+  });
+  return {
+    title: 'Lagrange basis polynomials',
+    functions,
+    range: [nodes[0]!, nodes[nodes.length - 1]!],
+    t,
+    weights: functions.map((f) => evalPoly(f.coefficients, t)),
+    marks: [...nodes],
+  };
+}
+
+export const lagrange = defineLesson({
+  id: 'lagrange',
+  title: 'Lagrange interpolation',
+  order: 4,
+  intro:
+    '<p>The lowest-degree polynomial through n points has degree n − 1. Lagrange’s trick builds it from pieces that each do one job: L<sub>i</sub>(t) is 1 at its own node t = i and 0 at every other node, ' +
+    'so Σ x<sub>i</sub>·L<sub>i</sub>(t) hits every x<sub>i</sub> at once. Each coordinate gets its own polynomial with the same L<sub>i</sub>.</p>' +
+    '<p>The defaults are the lecture’s exercise: the quadratic through (1, 0, 2), (1, 1, 1), (2, −1, 3) at t = 0, 1, 2. Pick the coordinate to build step by step; add points and watch the degree — and the wiggle — grow.</p>',
+  initial: () => ({ points: [[1, 0, 2], [1, 1, 1], [2, -1, 3]], t: 1, options: { axis: 'x', projection: 'xy' } }),
+  views: ['curve', 'equations', 'blending', 'per-axis', 'notes'],
+  viewTitles: { equations: 'Building it step by step', blending: 'Basis polynomials Lᵢ(t)' },
+  controls: [
+    { type: 'select', key: 'axis', label: 'Build', choices: AXIS_NAMES.map((a) => ({ value: a, label: `${a}(t)` })) },
+    { type: 'select', key: 'projection', label: 'Projection', choices: Object.keys(PROJECTIONS).map((p) => ({ value: p, label: p })) },
+    { type: 'button', label: 'Add a point', action: addPoint },
+    { type: 'button', label: 'Remove the last point', action: removePoint },
+  ],
+  pointLabels: (state) => state.points.map((_, i) => `P${i} (t = ${i})`),
+  moveHandle: (state, id, position) => withPoint(state, Number(id.slice(1)), position),
+  validate: (state) => (state.points.length < MIN_POINTS || state.points.length > MAX_POINTS ? `Use ${MIN_POINTS} to ${MAX_POINTS} points.` : null),
+  derive(state) {
+    const n = state.points.length;
+    const nodes = defaultNodes(n);
+    const last = n - 1;
+    const exact = AXIS_NAMES.map((_, k) => lagrangeExact(state.points.map((p) => exactValue(p[k]!)), nodes));
+    const coefficients = exact.map((p) => p.map((c) => c.toNumber()));
+    // One segment on [0, 1] for drawing: the polynomial with its parameter rescaled from [0, n − 1].
+    const segment = coefficients.map((p) => rescalePoly(p, 0, last));
+    const projection = PROJECTIONS[String(state.options.projection)] ?? PROJECTIONS.xy!;
+    const handles: Handle[] = state.points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: i % 4, kind: 'point', row: i }));
+    const k = axisIndex(state);
+    const axis = AXIS_NAMES[k]!;
+    const basis = lagrangeBasisExact(nodes);
+    const lebesgue = lebesgueConstant(nodes);
+    const values = state.points.map((p) => exactValue(p[k]!));
+    const equations = n <= MAX_STEPS_SHOWN
+      ? stepsTeX(values, nodes, basis, axis)
+      : [{ label: 'Sum', tex: `${axis}(t) = \\sum_{i=0}^{${last}} ${axis}_i L_i(t)` }];
+    const general = `${axis}(t) = \\sum_{i=0}^{${last}} ${axis}_i \\frac{\\prod_{j \\ne i} (t - j)}{\\prod_{j \\ne i} (i - j)}`;
+    const all = AXIS_NAMES.map((a, j) => `${a}(t) &= ${polyToTeX(exact[j]!)}`).join(' \\\\ ');
+    return {
+      scene: {
+        shapes: [{ id: 'curve', segments: [segment], role: 'main' }],
+        handles,
+        overlays: [],
+        marker: { point: pointAt(coefficients, state.t), tangent: derivativeAt(coefficients, state.t), label: 'P(t)' },
+        bounds: fitBounds([...state.points, ...curveSamples([segment], 33)], projection),
+        projection,
+        tRange: [0, last],
+        readouts: [`degree ${last} through ${n} points`, `projection ${state.options.projection}`],
+      },
+      equations: [{ label: 'General form', tex: general }, ...equations, { label: 'All coordinates', tex: `\\begin{aligned} ${all} \\end{aligned}` }],
+      blending: basisBlending(basis, nodes, state.t),
+      perAxis: perAxisModel([segment], state.t, [0, last]),
+      notes: [
+        `At t = ${formatNumber(state.t)} the basis weights add up to 1, as they must: interpolating the constant 1 gives 1.`,
+        `Largest Σ|Lᵢ(t)| between the nodes (Lebesgue constant): ${formatNumber(lebesgue, 3)}. It says how much a small nudge of one point can swing the curve.`,
+      ],
+      ...(lebesgue > ILL_CONDITIONED
+        ? { warning: `Ill-conditioned: with ${n} equally spaced nodes a change of 1 in one point can move the curve by up to ${formatNumber(lebesgue, 3)}. This is the wiggle of high degree; piecewise cubics avoid it.` }
+        : {}),
+    };
+  },
+});
