@@ -20,9 +20,25 @@ function checkNodes(nodes: readonly Rational[]): void {
   );
 }
 
-/** Lᵢ(t) = Πⱼ≠ᵢ (t − tⱼ)/(tᵢ − tⱼ): 1 at node i, 0 at every other node (the lecture's steps). */
+const basisCache = new Map<string, Rational[][]>();
+const BASIS_CACHE_SIZE = 32;
+
+/**
+ * Lᵢ(t) = Πⱼ≠ᵢ (t − tⱼ)/(tᵢ − tⱼ): 1 at node i, 0 at every other node (the lecture's steps).
+ * Memoised by node set: a drag changes values, never nodes, and 25 nodes cost tens of ms.
+ */
 export function lagrangeBasisExact(nodes: readonly RationalLike[]): Rational[][] {
   const ts = nodes.map(rational);
+  const key = ts.join(',');
+  const cached = basisCache.get(key);
+  if (cached) return cached.map((p) => [...p]);
+  const basis = buildBasis(ts);
+  if (basisCache.size >= BASIS_CACHE_SIZE) basisCache.delete(basisCache.keys().next().value!);
+  basisCache.set(key, basis);
+  return basis.map((p) => [...p]);
+}
+
+function buildBasis(ts: Rational[]): Rational[][] {
   if (ts.length === 0) throw new SplineError('wrong-length', 'Interpolation needs at least one point.');
   checkNodes(ts);
   return ts.map((ti, i) => {
@@ -74,6 +90,32 @@ export function barycentricEval(nodes: readonly number[], values: readonly numbe
     const w = weights[i]! / d;
     num += w * values[i]!;
     den += w;
+  }
+  return num / den;
+}
+
+/**
+ * p′(t) of the barycentric interpolant, as stable as the value itself:
+ * p′(t) = Σ rᵢ (p(t) − vᵢ)/(t − tᵢ) / Σ rᵢ with rᵢ = wᵢ/(t − tᵢ). At (or very near) node j,
+ * where that is 0/0, it is Σᵢ≠ⱼ (wᵢ/wⱼ)(vᵢ − vⱼ)/(tⱼ − tᵢ).
+ */
+export function barycentricDerivative(nodes: readonly number[], values: readonly number[], weights: readonly number[], t: number): number {
+  for (let j = 0; j < nodes.length; j++) {
+    if (Math.abs(t - nodes[j]!) > 1e-9 * (1 + Math.abs(t))) continue;
+    let slope = 0;
+    for (let i = 0; i < nodes.length; i++) {
+      if (i !== j) slope += ((weights[i]! / weights[j]!) * (values[i]! - values[j]!)) / (nodes[j]! - nodes[i]!);
+    }
+    return slope;
+  }
+  const p = barycentricEval(nodes, values, weights, t);
+  let num = 0;
+  let den = 0;
+  for (let i = 0; i < nodes.length; i++) {
+    const d = t - nodes[i]!;
+    const r = weights[i]! / d;
+    num += (r * (p - values[i]!)) / d;
+    den += r;
   }
   return num / den;
 }

@@ -1,4 +1,6 @@
 import {
+  barycentricEval,
+  barycentricWeights,
   defaultNodes,
   evalPoly,
   lagrangeBasisExact,
@@ -15,7 +17,7 @@ import { AXIS_NAMES, formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { exactValue } from '../model/cubic';
 import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
-import type { BlendingModel, Handle } from '../model/types';
+import type { BlendingModel, CurveShape, Handle, PerAxisModel } from '../model/types';
 import { fractionTeX, geometryTeX } from '../tex';
 
 const MIN_POINTS = 2;
@@ -25,6 +27,14 @@ const MAX_STEPS_SHOWN = 6;
 const ILL_CONDITIONED = 100;
 
 const PROJECTIONS: Record<string, [number, number]> = { xy: [0, 1], xz: [0, 2], yz: [1, 2] };
+
+const lebesgueByCount = new Map<number, number>();
+/** Depends only on the number of (equally spaced) nodes, so it is computed once per count. */
+function lebesgueFor(n: number): number {
+  let value = lebesgueByCount.get(n);
+  if (value === undefined) lebesgueByCount.set(n, (value = lebesgueConstant(defaultNodes(n))));
+  return value;
+}
 
 function axisIndex(state: LessonState): number {
   return Math.max(0, AXIS_NAMES.indexOf(String(state.options.axis) as (typeof AXIS_NAMES)[number]));
@@ -100,41 +110,31 @@ export const lagrange = defineLesson({
   validate: (state) => (state.points.length < MIN_POINTS || state.points.length > MAX_POINTS ? `Use ${MIN_POINTS} to ${MAX_POINTS} points.` : null),
   derive(state) {
     const n = state.points.length;
-    const nodes = defaultNodes(n);
     const last = n - 1;
-    const exact = AXIS_NAMES.map((_, k) => lagrangeExact(state.points.map((p) => exactValue(p[k]!)), nodes));
-    const coefficients = exact.map((p) => p.map((c) => c.toNumber()));
-    // One segment on [0, 1] for drawing: the polynomial with its parameter rescaled from [0, n − 1].
-    const segment = coefficients.map((p) => rescalePoly(p, 0, last));
     const projection = PROJECTIONS[String(state.options.projection)] ?? PROJECTIONS.xy!;
     const handles: Handle[] = state.points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: i % 4, kind: 'point', row: i }));
-    const k = axisIndex(state);
-    const axis = AXIS_NAMES[k]!;
-    const basis = lagrangeBasisExact(nodes);
-    const lebesgue = lebesgueConstant(nodes);
-    const values = state.points.map((p) => exactValue(p[k]!));
-    const equations = n <= MAX_STEPS_SHOWN
-      ? stepsTeX(values, nodes, basis, axis)
-      : [{ label: 'Sum', tex: `${axis}(t) = \\sum_{i=0}^{${last}} ${axis}_i L_i(t)` }];
+    const axis = AXIS_NAMES[axisIndex(state)]!;
+    const lebesgue = lebesgueFor(n);
+    const curve = n <= MAX_STEPS_SHOWN ? exactCurve(state) : numericCurve(state);
     const general = `${axis}(t) = \\sum_{i=0}^{${last}} ${axis}_i \\frac{\\prod_{j \\ne i} (t - j)}{\\prod_{j \\ne i} (i - j)}`;
-    const all = AXIS_NAMES.map((a, j) => `${a}(t) &= ${polyToTeX(exact[j]!)}`).join(' \\\\ ');
     return {
       scene: {
-        shapes: [{ id: 'curve', segments: [segment], role: 'main' }],
+        shapes: [curve.shape],
         handles,
         overlays: [],
-        marker: { point: pointAt(coefficients, state.t), tangent: derivativeAt(coefficients, state.t), label: 'P(t)' },
-        bounds: fitBounds([...state.points, ...curveSamples([segment], 33)], projection),
+        marker: { ...curve.marker, label: 'P(t)' },
+        bounds: fitBounds([...state.points, ...curve.extent], projection),
         projection,
         tRange: [0, last],
         readouts: [`degree ${last} through ${n} points`, `projection ${state.options.projection}`],
       },
-      equations: [{ label: 'General form', tex: general }, ...equations, { label: 'All coordinates', tex: `\\begin{aligned} ${all} \\end{aligned}` }],
-      blending: basisBlending(basis, nodes, state.t),
-      perAxis: perAxisModel([segment], state.t, [0, last]),
+      equations: [{ label: 'General form', tex: general }, ...curve.equations],
+      blending: curve.blending,
+      perAxis: curve.perAxis,
       notes: [
         `At t = ${formatNumber(state.t)} the basis weights add up to 1, as they must: interpolating the constant 1 gives 1.`,
         `Largest Σ|Lᵢ(t)| between the nodes (Lebesgue constant): ${formatNumber(lebesgue, 3)}. It says how much a small nudge of one point can swing the curve.`,
+        ...(n > MAX_STEPS_SHOWN ? [`With ${n} points the curve is evaluated in barycentric form: expanded coefficients of degree ${last} would lose most of their digits to cancellation.`] : []),
       ],
       ...(lebesgue > ILL_CONDITIONED
         ? { warning: `Ill-conditioned: with ${n} equally spaced nodes a change of 1 in one point can move the curve by up to ${formatNumber(lebesgue, 3)}. This is the wiggle of high degree; piecewise cubics avoid it.` }
@@ -142,3 +142,77 @@ export const lagrange = defineLesson({
     };
   },
 });
+
+interface CurveParts {
+  shape: CurveShape;
+  marker: { point: number[]; tangent: number[] };
+  extent: number[][];
+  equations: { label: string; tex: string }[];
+  blending: BlendingModel;
+  perAxis: PerAxisModel;
+}
+
+/** Few points: exact polynomials, shown step by step, drawn from their coefficients. */
+function exactCurve(state: LessonState): CurveParts {
+  const n = state.points.length;
+  const last = n - 1;
+  const nodes = defaultNodes(n);
+  const exact = AXIS_NAMES.map((_, k) => lagrangeExact(state.points.map((p) => exactValue(p[k]!)), nodes));
+  const coefficients = exact.map((p) => p.map((c) => c.toNumber()));
+  // One segment on [0, 1] for drawing: the polynomial with its parameter rescaled from [0, n − 1].
+  const segment = coefficients.map((p) => rescalePoly(p, 0, last));
+  const k = axisIndex(state);
+  const basis = lagrangeBasisExact(nodes);
+  const all = AXIS_NAMES.map((a, j) => `${a}(t) &= ${polyToTeX(exact[j]!)}`).join(' \\\\ ');
+  return {
+    shape: { id: 'curve', segments: [segment], role: 'main' },
+    marker: { point: pointAt(coefficients, state.t), tangent: derivativeAt(coefficients, state.t) },
+    extent: curveSamples([segment], 33),
+    equations: [
+      ...stepsTeX(state.points.map((p) => exactValue(p[k]!)), nodes, basis, AXIS_NAMES[k]!),
+      { label: 'All coordinates', tex: `\\begin{aligned} ${all} \\end{aligned}` },
+    ],
+    blending: basisBlending(basis, nodes, state.t),
+    perAxis: perAxisModel([segment], state.t, [0, last]),
+  };
+}
+
+const NUMERIC_SAMPLES = 241;
+/** Step for the marker's central-difference tangent; small against the node spacing of 1. */
+const TANGENT_STEP = 1e-4;
+
+/** Many points: barycentric evaluation, which stays accurate where coefficients do not. */
+function numericCurve(state: LessonState): CurveParts {
+  const n = state.points.length;
+  const last = n - 1;
+  const nodes = defaultNodes(n);
+  const weights = barycentricWeights(nodes);
+  const axisValues = AXIS_NAMES.map((_, k) => state.points.map((p) => p[k]!));
+  const at = (t: number) => axisValues.map((values) => barycentricEval(nodes, values, weights, t));
+  const ts = Array.from({ length: NUMERIC_SAMPLES }, (_, i) => (last * i) / (NUMERIC_SAMPLES - 1));
+  const polyline = ts.map(at);
+  const unit = (i: number) => nodes.map((_, j) => (j === i ? 1 : 0));
+  const before = at(Math.max(0, state.t - TANGENT_STEP));
+  const after = at(Math.min(last, state.t + TANGENT_STEP));
+  const span = Math.min(last, state.t + TANGENT_STEP) - Math.max(0, state.t - TANGENT_STEP);
+  return {
+    shape: { id: 'curve', polyline, role: 'main' },
+    marker: { point: at(state.t), tangent: after.map((x, k) => (x - before[k]!) / span) },
+    extent: polyline,
+    equations: [{ label: 'Sum', tex: `${AXIS_NAMES[axisIndex(state)]}(t) = \\sum_{i=0}^{${last}} ${AXIS_NAMES[axisIndex(state)]}_i L_i(t) \\quad\\text{(degree ${last}: too long to write out)}` }],
+    blending: {
+      title: 'Lagrange basis polynomials',
+      functions: [],
+      sampled: nodes.map((_, i) => ({ label: `L_{${i}}`, color: i % 4, points: ts.map((t) => [t, barycentricEval(nodes, unit(i), weights, t)]) })),
+      range: [0, last],
+      t: state.t,
+      weights: nodes.map((_, i) => barycentricEval(nodes, unit(i), weights, state.t)),
+      marks: [...nodes],
+    },
+    perAxis: {
+      axes: AXIS_NAMES.map((name, k) => ({ name, color: k, polyline: ts.map((t, i) => [t, polyline[i]![k]!]) })),
+      range: [0, last],
+      t: state.t,
+    },
+  };
+}

@@ -1,0 +1,148 @@
+// Catmull-Rom, Bézier, continuity and Lagrange lessons, driven as a student would.
+import { cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
+import { dragHandle, expect, openLesson, shownCoefficients, test } from './fixtures';
+import type { Page } from '@playwright/test';
+
+async function tablePoints(page: Page): Promise<string[][]> {
+  return page.locator('[data-view="curve"] .coords tbody tr').evaluateAll((rows) =>
+    rows.map((r) => [...r.querySelectorAll('input')].map((i) => (i as HTMLInputElement).value)),
+  );
+}
+
+const badge = (page: Page, label: string) => page.locator(`[data-badge="${label}"]`);
+
+test.describe('Catmull-Rom lesson', () => {
+  async function expectSegmentMatchesCore(page: Page, segment: number, tension = '1/2') {
+    const pts = await tablePoints(page);
+    const at = (j: number) => pts[Math.min(pts.length - 1, Math.max(0, j))]!;
+    const window = [segment - 1, segment, segment + 1, segment + 2].map(at);
+    const expected = { x: cubicCoefficientsExact('catmull-rom', window.map((p) => p[0]!), tension).map(String), y: cubicCoefficientsExact('catmull-rom', window.map((p) => p[1]!), tension).map(String) };
+    await expect.poll(() => shownCoefficients(page)).toEqual(expected);
+  }
+
+  test('shows the ½[…] basis, the selected segment’s exact coefficients, and C¹ at every join', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'catmull-rom');
+    await expect(page.locator('[data-view="basis-matrix"] .tex').first()).toHaveAttribute('data-tex', /\\tfrac\{1\}\{2\}\\begin\{bmatrix\}.*-1.*3.*-3.*1/);
+    await expectSegmentMatchesCore(page, 1);
+    for (const join of [1, 2, 3, 4]) await expect(badge(page, `Join at p${join}`)).toHaveAttribute('data-on', 'true');
+    await dragHandle(page, 'p2', 40, 60);
+    await expectSegmentMatchesCore(page, 1);
+    for (const join of [1, 2, 3, 4]) await expect(badge(page, `Join at p${join}`)).toHaveAttribute('data-on', 'true');
+  });
+
+  test('tension and segment controls change the system shown', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'catmull-rom');
+    await page.locator('[data-option="segment"]').fill('3');
+    await expectSegmentMatchesCore(page, 3);
+    await page.locator('[data-option="tension"]').fill('0.3');
+    await expectSegmentMatchesCore(page, 3, '3/10');
+    await page.getByRole('button', { name: 'Add a point' }).click();
+    await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(7);
+    await expect(badge(page, 'Join at p5')).toHaveAttribute('data-on', 'true');
+  });
+});
+
+test.describe('Bézier lesson', () => {
+  test('the properties hold live, including affine invariance', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'bezier');
+    for (const b of ['Starts at p0', 'Ends at p3', 'Tangent along p0p1', 'Inside the convex hull']) await expect(badge(page, b)).toHaveAttribute('data-on', 'true');
+    await page.locator('[data-option="transform"]').selectOption('shear');
+    await expect(badge(page, 'Affine invariance')).toHaveAttribute('data-on', 'true');
+    await dragHandle(page, 'p1', 80, 30);
+    await expect(badge(page, 'Inside the convex hull')).toHaveAttribute('data-on', 'true');
+    const pts = await tablePoints(page);
+    await expect.poll(() => shownCoefficients(page)).toEqual({
+      x: cubicCoefficientsExact('bezier', pts.map((p) => p[0]!)).map(String),
+      y: cubicCoefficientsExact('bezier', pts.map((p) => p[1]!)).map(String),
+    });
+  });
+
+  test('raising the degree keeps the curve and switches to Bernstein blending of degree 4', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'bezier');
+    const readout = page.locator('[data-role="t-readout"]');
+    const before = await readout.textContent();
+    await page.getByRole('button', { name: 'Raise the degree (same curve)' }).click();
+    await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(5);
+    await expect(page.locator('[data-view="basis-matrix"]')).toBeHidden();
+    await expect(page.locator('[data-view="blending"]')).toContainText('B4,4');
+    await expect(badge(page, 'Ends at p4')).toHaveAttribute('data-on', 'true');
+    // Same point at the same t: the curve did not change.
+    await expect(readout).toHaveText(before!);
+  });
+});
+
+test.describe('Continuity lesson', () => {
+  test('snap buttons produce each level, and the badges say so', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'continuity');
+    await expect(badge(page, 'C⁰')).toHaveAttribute('data-on', 'false');
+    await page.getByRole('button', { name: 'Snap to G¹' }).click();
+    await expect(badge(page, 'G¹')).toHaveAttribute('data-on', 'true');
+    await expect(badge(page, 'C¹')).toHaveAttribute('data-on', 'false');
+    await expect(badge(page, 'G¹')).toContainText('α = 1.4142');
+    await page.getByRole('button', { name: 'Snap to C¹' }).click();
+    await expect(badge(page, 'C¹')).toHaveAttribute('data-on', 'true');
+    await expect(badge(page, 'C²')).toHaveAttribute('data-on', 'false');
+    await page.getByRole('button', { name: 'Snap to C²' }).click();
+    await expect(badge(page, 'C²')).toHaveAttribute('data-on', 'true');
+    await expect(badge(page, 'G²')).toHaveAttribute('data-on', 'true');
+  });
+
+  test('turning b′(0) against a′(1) is not G¹ (α must be positive)', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'continuity');
+    await page.getByRole('button', { name: 'Snap to C¹' }).click();
+    const x = page.getByRole('textbox', { name: "b'(0) x" });
+    const y = page.getByRole('textbox', { name: "b'(0) y" });
+    await x.fill('0');
+    await x.press('Enter');
+    await y.fill('-2');
+    await y.press('Enter');
+    await expect(badge(page, 'C⁰')).toHaveAttribute('data-on', 'true');
+    await expect(badge(page, 'G¹')).toHaveAttribute('data-on', 'false');
+  });
+});
+
+test.describe('Lagrange lesson', () => {
+  test('builds x(t) = ½t² − ½t + 1 through the lecture’s points, in steps, and y, z too', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'lagrange');
+    const equations = page.locator('[data-view="equations"]');
+    await expect(equations).toContainText('Step 4');
+    const all = equations.locator('.tex').last();
+    for (const k of [0, 1, 2]) {
+      const values = [[1, 0, 2], [1, 1, 1], [2, -1, 3]].map((p) => p[k]!);
+      await expect(all).toHaveAttribute('data-tex', new RegExp(polyToTeX(lagrangeExact(values)).replace(/[\\{}^+.()]/g, (c) => `\\${c}`)));
+    }
+    await page.locator('[data-option="axis"]').selectOption('z');
+    await expect(equations).toContainText('z(t)');
+  });
+
+  test('many points: the view stays finite and warns that the curve is ill-conditioned', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'lagrange');
+    const add = page.getByRole('button', { name: 'Add a point' });
+    for (let i = 0; i < 22; i++) await add.click();
+    await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(25);
+    await expect(page.locator('[data-lesson="lagrange"]')).toContainText('Ill-conditioned');
+    const text = await page.locator('[data-lesson="lagrange"]').innerText();
+    expect(text).not.toMatch(/NaN|Infinity/);
+    const d = await page.locator('[data-shape="curve"]').getAttribute('d');
+    expect(d).not.toMatch(/NaN|Infinity/);
+  });
+
+  test('a drag in the xz projection moves x and z and keeps y', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'lagrange');
+    await page.locator('[data-option="projection"]').selectOption('xz');
+    await dragHandle(page, 'p1', 50, -50);
+    const p1 = (await tablePoints(page))[1]!;
+    expect(p1[1]).toBe('1');
+    expect(p1[0]).not.toBe('1');
+    expect(p1[2]).not.toBe('1');
+  });
+});
