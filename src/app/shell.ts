@@ -43,7 +43,8 @@ function controlNode(control: Control, store: Store<LessonState>, lesson: Lesson
 function controlElement(control: Control, store: Store<LessonState>, lesson: LessonDefinition, status: HTMLElement): HTMLElement {
   const set = (key: string, value: number | boolean | string) => {
     const state = store.state;
-    store.set({ ...state, options: { ...state.options, [key]: value } });
+    const next = { ...state, options: { ...state.options, [key]: value } };
+    store.set(lesson.onOptionChange?.(next, key) ?? next);
   };
   switch (control.type) {
     case 'range': {
@@ -114,11 +115,11 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   const title = el('h1', { text: lesson.title, attrs: { id: `title-${lesson.id}` } });
   const intro = el('div', { className: 'intro' });
   intro.innerHTML = lesson.intro; // written in this repository, never from input
-  head.append(title, intro);
+  const idea = el('div', { className: 'panel panel-idea', attrs: { 'data-role': 'idea' } }, intro);
   if (lesson.commonMistake) {
-    const aside = el('aside', { className: 'mistake' }, el('strong', { text: 'Common mistake: ' }), lesson.commonMistake);
-    head.append(aside);
+    idea.append(el('aside', { className: 'mistake' }, el('strong', { text: 'Common mistake: ' }), lesson.commonMistake));
   }
+  head.append(title);
   const status = el('p', { className: 'lesson-status', attrs: { role: 'status', 'data-role': 'status' } });
   if (loaded.notice) status.textContent = loaded.notice;
   const controls = el('div', { className: 'controls' });
@@ -151,6 +152,8 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     grid.append(panel);
     return { panel, name, view: createView(name, panel, ctx) };
   });
+  // The idea sits beside the curve, so the curve is on screen from the first moment (slide-like).
+  if (!options.only) grid.insertBefore(idea, views.find((v) => v.name !== 'curve')?.panel ?? null);
 
   let good: { state: LessonState; model: LessonModel } | null = null;
   const render = (state: LessonState) => {
