@@ -12,7 +12,7 @@ const dist = process.env.DIST ?? 'dist';
 
 export default defineConfig({
   testDir: 'tests/browser',
-  outputDir: 'test-results',
+  outputDir: process.env.RESULTS ?? 'test-results',
   fullyParallel: true,
   workers: 2,
   retries: 0,

@@ -2,6 +2,6 @@ import 'katex/dist/katex.min.css';
 import './styles.css';
 import './app/views';
 import './app/lessons';
-import { startApp } from './app/shell';
+import { startApp } from './app/app';
 
 startApp(document.getElementById('app')!);

@@ -24,6 +24,15 @@ export type ViewName =
   | 'per-axis'
   | 'notes';
 
+/** One step of a lesson in presentation mode: what the slide shows, and what the speaker says. */
+export interface LessonStep {
+  title: string;
+  views: ViewName[];
+  /** Show the lesson's idea text on this step. */
+  idea?: boolean;
+  notes?: string;
+}
+
 export type Control = (
   | { type: 'range'; key: string; label: string; min: number; max: number; step: number }
   | { type: 'toggle'; key: string; label: string }
@@ -57,6 +66,10 @@ export interface LessonDefinition {
   controls?: Control[];
   /** Where a dragged handle with this id puts the state. */
   moveHandle?: (state: LessonState, id: string, position: number[]) => LessonState;
+  /** A control just set option `key`: the state made consistent with it (e.g. points added or dropped for a new count). */
+  onOptionChange?: (state: LessonState, key: string) => LessonState;
+  /** Presentation steps in the lecture's order; by default the idea, then one view at a time. */
+  steps?: LessonStep[];
   /** Labels of state.points rows for the numeric table. */
   pointLabels?: (state: LessonState) => string[];
   /** Validates a state (from a table edit, a link, storage); returns a message or null. */
@@ -83,4 +96,14 @@ export function allLessons(): LessonDefinition[] {
 export function withPoint(state: LessonState, index: number, point: readonly number[]): LessonState {
   const points = state.points.map((p, i) => (i === index ? [...point] : p));
   return { ...state, points };
+}
+
+export function lessonSteps(lesson: LessonDefinition): LessonStep[] {
+  if (lesson.steps) return lesson.steps;
+  const others = lesson.views.filter((v) => v !== 'curve');
+  const withCurve = lesson.views.includes('curve');
+  return [
+    { title: lesson.title, views: withCurve ? ['curve'] : others.slice(0, 1), idea: true },
+    ...others.map((v) => ({ title: v, views: withCurve ? (['curve', v] as ViewName[]) : [v] })),
+  ];
 }

@@ -1,6 +1,6 @@
 /**
- * The app around the lessons: table of contents, previous/next, the hash route `#/<id>`,
- * and the one-way pipeline inputs → state → derive (core) → views for the open lesson.
+ * Mounting a lesson: its chrome, controls and views, and the one-way pipeline
+ * inputs → state → derive (core) → views.
  */
 import { allLessons, getLesson, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
 import type { LessonModel } from './model/types';
@@ -107,8 +107,21 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
 }
 
 /** Mounts one lesson with the views it names (all of them, or the `only` subset for embeds). */
-export function mountLesson(container: HTMLElement, lesson: LessonDefinition, options: { only?: string[]; initial?: LessonState; persist?: boolean } = {}): MountedLesson {
-  const loaded = options.initial ? { state: options.initial } : options.persist === false ? { state: lesson.initial() } : loadState(lesson);
+export interface MountOptions {
+  /** Only these views, no idea panel or lesson chrome (embeds). */
+  only?: string[];
+  /** Start from this state (a shared link) instead of the saved one. */
+  initial?: LessonState;
+  /** A notice to show at once (an unreadable link). */
+  notice?: string;
+  /** Save to localStorage (default true). */
+  persist?: boolean;
+  /** Called after every rendered change with the state and what the core derived from it. */
+  onChange?: (state: LessonState, model: LessonModel) => void;
+}
+
+export function mountLesson(container: HTMLElement, lesson: LessonDefinition, options: MountOptions = {}): MountedLesson {
+  const loaded = options.initial ? { state: options.initial, notice: options.notice } : options.persist === false ? { state: lesson.initial(), notice: options.notice } : { ...loadState(lesson), ...(options.notice ? { notice: options.notice } : {}) };
   const store = new Store<LessonState>(loaded.state);
   const root = el('section', { className: 'lesson', attrs: { 'data-lesson': lesson.id, 'aria-labelledby': `title-${lesson.id}` } });
   const head = el('header', { className: 'slide-head' });
@@ -174,6 +187,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       if (!panel.hidden) view.update(model, state);
     }
     if (options.persist !== false) saveState(lesson.id, state);
+    options.onChange?.(state, model);
   };
   store.subscribe(render);
   store.flush();
@@ -193,7 +207,7 @@ function hasPart(model: LessonModel, view: ViewName): boolean {
   }
 }
 
-function toc(current: string | null): HTMLElement {
+export function toc(current: string | null): HTMLElement {
   const nav = el('nav', { className: 'toc', attrs: { 'aria-label': 'Lessons' } });
   const list = el('ol');
   for (const l of allLessons()) {
@@ -203,39 +217,4 @@ function toc(current: string | null): HTMLElement {
   }
   nav.append(list);
   return nav;
-}
-
-export function startApp(app: HTMLElement): void {
-  const header = el('header', { className: 'topbar' });
-  const main = el('main', { attrs: { id: 'main', tabindex: '-1' } });
-  app.append(header, main);
-  let mounted: MountedLesson | null = null;
-
-  const route = () => {
-    const id = location.hash.replace(/^#\/?/, '').split(/[/?]/)[0] ?? '';
-    const lesson = getLesson(id);
-    mounted?.dispose();
-    mounted = null;
-    main.replaceChildren();
-    const lessons = allLessons();
-    const index = lesson ? lessons.indexOf(lesson) : -1;
-    const prev = lessons[index - 1];
-    const next = lessons[index + 1];
-    const menu = el('details', { className: 'toc-menu' }, el('summary', { text: 'Lessons' }), toc(lesson?.id ?? null));
-    const brand = el('a', { className: 'brand', text: 'Spline Lab', attrs: { href: '#/' } });
-    const pager = el('div', { className: 'pager' });
-    if (prev) pager.append(el('a', { className: 'btn', text: `← ${prev.title}`, attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }));
-    if (next) pager.append(el('a', { className: 'btn', text: `${next.title} →`, attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }));
-    header.replaceChildren(brand, menu, pager);
-    if (!lesson) {
-      if (id) main.append(el('p', { className: 'lesson-status', text: `There is no lesson called “${id.slice(0, 40)}”. Pick one below.` }));
-      main.append(el('h1', { text: 'Parametric cubic curves, live' }), el('p', { className: 'intro', text: 'Each lesson follows one step of the lecture. Drag the points, type exact numbers, and watch every matrix, coefficient and plot follow.' }), toc(null));
-      document.title = 'Spline Lab';
-      return;
-    }
-    document.title = `${lesson.title} — Spline Lab`;
-    mounted = mountLesson(main, lesson);
-  };
-  window.addEventListener('hashchange', route);
-  route();
 }

@@ -43,6 +43,15 @@ export const hermite = defineLesson({
     'the lecture’s exercise slide lists the Y conditions as “X′(0) = 0, X′(1) = 1”; they are Y′(0) and Y′(1). With them, Y(t) = t³ − t² + 2.',
   initial: () => ({ points: [[3, 2], [2, 2], [1, 0], [0, 1]], t: 0.5, options: {} }),
   views: ['curve', 'equations', 'constraint-matrix', 'basis-matrix', 'coefficients', 'blending', 'per-axis'],
+  steps: [
+    { title: 'Four conditions at the ends', views: ['curve'], idea: true, notes: 'Ask the room: how many numbers does a cubic coordinate need? Four. So four conditions, two at each end: position and velocity.' },
+    { title: 'The constraint equations', views: ['curve', 'equations'], notes: 'Differentiate at³ + bt² + ct + d once, then substitute t = 0 and t = 1. Each condition is one linear equation in a, b, c, d.' },
+    { title: 'Matrix form', views: ['curve', 'constraint-matrix'], notes: 'Stack the four rows: C·[a b c d]ᵀ equals the geometry vector. C does not depend on the numbers, only on which conditions we chose.' },
+    { title: 'The inverse: the basis matrix', views: ['basis-matrix'], notes: 'Invert C once and for all. M = C⁻¹ turns any geometry vector straight into coefficients. Open the derivation to row-reduce it live.' },
+    { title: 'The coefficients', views: ['coefficients', 'per-axis'], notes: 'With the lecture numbers: X(t) = 3t³ − 5t² + t + 3 and Y(t) = t³ − t² + 2. Check X(0) = 3 and X′(1) = 0 on the plot.' },
+    { title: 'Blending functions', views: ['blending'], notes: 'Read M by columns: each column is the polynomial that weights one geometry entry. Note P1 + P2 = 1: the end points alone always average correctly.' },
+    { title: 'The curve', views: ['curve', 'blending'], notes: 'Drag a tangent tip and watch its blending function’s weight; play t to follow the point along the curve.' },
+  ],
   pointLabels: () => ['P(0)', 'P(1)', "P'(0)", "P'(1)"],
   moveHandle: (state, id, position) => moveHermiteHandle(state, id, position) ?? state,
   derive(state) {

@@ -1,0 +1,217 @@
+/**
+ * The app around the lessons: the hash route, table of contents, previous/next, shareable
+ * links, and presentation mode with its speaker-notes window.
+ */
+import { allLessons, getLesson, lessonSteps, type LessonDefinition } from './lesson';
+import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
+import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
+import { decodeState, encodeState } from './share';
+import { mountLesson, toc, type MountedLesson } from './shell';
+import { el } from './views/registry';
+
+const SPEAKER_NOTES = 'speaker-notes';
+
+/** The second window: where the deck is, what to say, and buttons that drive the main window. */
+function showSpeakerNotes(main: HTMLElement, channel: BroadcastChannel | null): void {
+  document.title = 'Speaker notes — Spline Lab';
+  const where = el('h1', { text: 'Waiting for the presentation…', attrs: { 'data-role': 'notes-title' } });
+  const notes = el('p', { className: 'speaker-notes', attrs: { 'data-role': 'notes-text' } });
+  const next = el('p', { className: 'speaker-next' });
+  const command = (action: 'next' | 'prev') => channel?.postMessage({ type: 'command', action } satisfies PresentMessage);
+  const prevButton = el('button', { className: 'btn', text: '← Previous', attrs: { type: 'button' } });
+  const nextButton = el('button', { className: 'btn', text: 'Next →', attrs: { type: 'button' } });
+  prevButton.addEventListener('click', () => command('prev'));
+  nextButton.addEventListener('click', () => command('next'));
+  main.replaceChildren(where, notes, next, el('div', { className: 'controls' }, prevButton, nextButton));
+  channel?.addEventListener('message', (e: MessageEvent<PresentMessage>) => {
+    const m = e.data;
+    if (m?.type !== 'position') return;
+    where.textContent = `${m.lesson} — ${m.title} (${m.step} / ${m.total})`;
+    notes.textContent = m.notes || 'No notes for this step.';
+    next.textContent = m.next ? `Next: ${m.next}` : 'Last step of this lesson.';
+  });
+  channel?.postMessage({ type: 'hello' } satisfies PresentMessage);
+}
+
+/** URL updates from state changes replace history at most this often. */
+const URL_THROTTLE_MS = 1000;
+
+function copyText(text: string): Promise<boolean> {
+  return navigator.clipboard?.writeText(text).then(() => true, () => false) ?? Promise.resolve(false);
+}
+
+export function startApp(app: HTMLElement): void {
+  const header = el('header', { className: 'topbar' });
+  const main = el('main', { attrs: { id: 'main', tabindex: '-1' } });
+  app.append(header, main);
+  const channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(PRESENT_CHANNEL) : null;
+  let mounted: { lesson: LessonDefinition; view: MountedLesson } | null = null;
+  let step: number | null = null;
+  let urlTimer = 0;
+
+  const currentRoute = (): Route => parseRoute(location.hash);
+
+  const go = (route: Route, replace = false) => {
+    const hash = formatRoute(route);
+    if (replace) history.replaceState(null, '', hash);
+    else location.hash = hash;
+  };
+
+  /** Keeps the link in the address bar equal to the state, without flooding history. */
+  const syncUrl = () => {
+    if (urlTimer || !mounted) return;
+    urlTimer = window.setTimeout(() => {
+      urlTimer = 0;
+      if (!mounted) return;
+      go({ ...currentRoute(), lesson: mounted.lesson.id, state: encodeState(mounted.view.store.state) }, true);
+    }, URL_THROTTLE_MS);
+  };
+
+  const broadcast = () => {
+    if (!channel || !mounted || step === null) return;
+    const steps = lessonSteps(mounted.lesson);
+    const current = steps[step - 1]!;
+    const message: PresentMessage = {
+      type: 'position', lesson: mounted.lesson.title, step, total: steps.length,
+      title: titleFor(current), notes: current.notes ?? '', ...(steps[step] ? { next: titleFor(steps[step]!) } : {}),
+    };
+    channel.postMessage(message);
+  };
+
+  const setPresenting = (on: boolean) => {
+    document.body.classList.toggle('presenting', on);
+    if (on) fitStage(main);
+  };
+
+  const renderHeader = (lesson: LessonDefinition | undefined) => {
+    const lessons = allLessons();
+    const index = lesson ? lessons.indexOf(lesson) : -1;
+    const prev = lessons[index - 1];
+    const next = lessons[index + 1];
+    const menu = el('details', { className: 'toc-menu' }, el('summary', { text: 'Lessons' }), toc(lesson?.id ?? null));
+    const brand = el('a', { className: 'brand', text: 'Spline Lab', attrs: { href: '#/' } });
+    const tools = el('div', { className: 'pager' });
+    if (lesson) {
+      const present = el('button', { className: 'btn', text: 'Present (P)', attrs: { type: 'button', 'data-role': 'present' } });
+      present.addEventListener('click', () => act('toggle'));
+      const share = el('button', { className: 'btn', text: 'Copy link', attrs: { type: 'button', 'data-role': 'copy-link' } });
+      const said = el('span', { className: 'copied', attrs: { role: 'status' } });
+      share.addEventListener('click', async () => {
+        if (!mounted) return;
+        const link = new URL(formatRoute({ lesson: mounted.lesson.id, state: encodeState(mounted.view.store.state) }), location.href).href;
+        share.dataset.link = link;
+        said.textContent = (await copyText(link)) ? 'Link copied.' : `Copy this link: ${link}`;
+      });
+      tools.append(present, share, said);
+    }
+    if (prev) tools.append(el('a', { className: 'btn', text: `← ${prev.title}`, attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }));
+    if (next) tools.append(el('a', { className: 'btn', text: `${next.title} →`, attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }));
+    header.replaceChildren(brand, menu, tools);
+  };
+
+  const route = () => {
+    const r = currentRoute();
+    const lesson = getLesson(r.lesson);
+    if (lesson && mounted?.lesson === lesson && (!r.state || r.state === encodeState(mounted.view.store.state))) {
+      // Same lesson and state: only the step changed (presentation keys, back button).
+      showStep(r.step ?? null);
+      return;
+    }
+    if (r.lesson === SPEAKER_NOTES) {
+      mounted?.view.dispose();
+      mounted = null;
+      header.replaceChildren();
+      showSpeakerNotes(main, channel);
+      return;
+    }
+    mounted?.view.dispose();
+    mounted = null;
+    main.replaceChildren();
+    renderHeader(lesson);
+    if (!lesson) {
+      setPresenting(false);
+      const asked = requestedLesson(location.hash);
+      if (asked) main.append(el('p', { className: 'lesson-status', text: `There is no lesson called “${asked}”. Pick one below.` }));
+      main.append(el('h1', { text: 'Parametric cubic curves, live' }), el('p', { className: 'intro', text: 'Each lesson follows one step of the lecture. Drag the points, type exact numbers, and watch every matrix, coefficient and plot follow.' }), toc(null));
+      document.title = 'Spline Lab';
+      return;
+    }
+    document.title = `${lesson.title} — Spline Lab`;
+    const decoded = r.state ? decodeState(lesson, r.state) : null;
+    const view = mountLesson(main, lesson, {
+      ...(decoded && 'state' in decoded ? { initial: decoded.state } : {}),
+      ...(decoded && 'notice' in decoded ? { notice: decoded.notice } : {}),
+      onChange: syncUrl,
+    });
+    mounted = { lesson, view };
+    showStep(r.step ?? null);
+  };
+
+  const showStep = (s: number | null) => {
+    if (!mounted) return;
+    const total = lessonSteps(mounted.lesson).length;
+    step = s === null ? null : Math.min(Math.max(1, s), total);
+    applyStep(mounted.view.root, mounted.lesson, step);
+    setPresenting(step !== null);
+    broadcast();
+  };
+
+  const moveTo = (s: number | null) => {
+    if (!mounted) return;
+    go({ lesson: mounted.lesson.id, ...(s === null ? {} : { step: s }) });
+  };
+
+  const act = (action: PresentAction) => {
+    if (!mounted) return;
+    const total = lessonSteps(mounted.lesson).length;
+    const layerOpen = document.querySelector('.present-layer');
+    if (layerOpen && action !== 'overview' && action !== 'help' && action !== 'black') closeLayer();
+    switch (action) {
+      case 'toggle': return moveTo(step === null ? 1 : null);
+      case 'leave': return layerOpen ? undefined : moveTo(null);
+      case 'next': return step !== null && step < total ? moveTo(step + 1) : nextLesson(1);
+      case 'prev': return step !== null && step > 1 ? moveTo(step - 1) : nextLesson(-1);
+      case 'first': return moveTo(1);
+      case 'last': return moveTo(total);
+      case 'fullscreen':
+        if (document.fullscreenElement) void document.exitFullscreen();
+        else void document.documentElement.requestFullscreen?.().catch(() => undefined);
+        return;
+      case 'notes':
+        window.open(`${location.pathname}#/${SPEAKER_NOTES}`, 'spline-lab-notes', 'width=720,height=540');
+        return;
+      case 'overview':
+      case 'help':
+      case 'black': {
+        const wasSame = document.querySelector(`.layer-${action}`);
+        closeLayer();
+        if (!wasSame) showLayer(action, (id) => { closeLayer(); go({ lesson: id, step: 1 }); });
+        return;
+      }
+    }
+  };
+
+  /** Past the last step, the deck goes on to the next lesson (and back before the first). */
+  const nextLesson = (direction: 1 | -1) => {
+    if (!mounted || step === null) return;
+    const lessons = allLessons();
+    const target = lessons[lessons.indexOf(mounted.lesson) + direction];
+    if (target) go({ lesson: target.id, step: direction === 1 ? 1 : lessonSteps(target).length });
+  };
+
+  window.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && closeLayer()) return;
+    const action = actionForKey(e, step !== null);
+    if (!action) return;
+    e.preventDefault();
+    act(action);
+  });
+  window.addEventListener('resize', () => step !== null && fitStage(main));
+  channel?.addEventListener('message', (e: MessageEvent<PresentMessage>) => {
+    const m = e.data;
+    if (m?.type === 'command' && (m.action === 'next' || m.action === 'prev')) act(m.action);
+    if (m?.type === 'hello') broadcast();
+  });
+  window.addEventListener('hashchange', route);
+  route();
+}

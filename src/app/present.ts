@@ -1,0 +1,114 @@
+/**
+ * Presentation mode: the lesson as a slide on a fixed 1280×720 stage scaled to the screen,
+ * stepped with the keys a clicker or a reveal.js user expects. The step lives in the URL
+ * (`#/hermite/3`), so links and the back button restore it.
+ */
+import { allLessons, lessonSteps, type LessonDefinition, type LessonStep } from './lesson';
+import { el } from './views/registry';
+
+export const STAGE_WIDTH = 1280;
+export const STAGE_HEIGHT = 720;
+
+export type PresentAction = 'next' | 'prev' | 'first' | 'last' | 'overview' | 'black' | 'help' | 'leave' | 'fullscreen' | 'notes' | 'toggle';
+
+/** Keys to actions; `null` for keys presentation mode leaves alone. */
+export function actionForKey(e: KeyboardEvent, presenting: boolean): PresentAction | null {
+  if (e.ctrlKey || e.metaKey || e.altKey) return null;
+  const target = e.target as HTMLElement | null;
+  // Typing in a field, moving a slider or a point: those keys belong to the control.
+  if (target?.closest('input, textarea, select, [contenteditable="true"], [role="slider"]')) return null;
+  const key = e.key;
+  if (!presenting) return key === 'p' || key === 'P' ? 'toggle' : null;
+  switch (key) {
+    case 'ArrowRight': case ' ': case 'PageDown': case 'n': case 'N': return 'next';
+    case 'ArrowLeft': case 'PageUp': case 'p': case 'P': return 'prev';
+    case 'Home': return 'first';
+    case 'End': return 'last';
+    case 'o': case 'O': return 'overview';
+    case 'b': case 'B': case '.': return 'black';
+    case '?': return 'help';
+    case 'Escape': return 'leave';
+    case 'f': case 'F': return 'fullscreen';
+    case 's': case 'S': return 'notes';
+    default: return null;
+  }
+}
+
+/** Shows only the panels of one step and says where we are. */
+export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: number | null): void {
+  const steps = lessonSteps(lesson);
+  const current: LessonStep | undefined = step === null ? undefined : steps[step - 1];
+  root.dataset.presenting = String(Boolean(current));
+  for (const panel of root.querySelectorAll<HTMLElement>('.views-grid > .panel')) {
+    const view = panel.dataset.view;
+    const shown = !current || (view ? current.views.includes(view as never) : Boolean(current.idea));
+    panel.classList.toggle('step-hidden', !shown);
+  }
+  if (current) {
+    root.dataset.stepViews = String(current.views.length + (current.idea ? 1 : 0));
+    let badge = root.querySelector<HTMLElement>('[data-role="step"]');
+    if (!badge) {
+      badge = el('p', { className: 'step-badge', attrs: { 'data-role': 'step', 'aria-live': 'polite' } });
+      root.append(badge);
+    }
+    badge.textContent = `${current.title === lesson.title ? lesson.title : `${lesson.title}: ${titleFor(current)}`} · ${step} / ${steps.length}`;
+  } else {
+    root.querySelector('[data-role="step"]')?.remove();
+  }
+}
+
+const VIEW_TITLES: Record<string, string> = {
+  curve: 'the curve',
+  equations: 'constraint equations',
+  'constraint-matrix': 'constraint matrix',
+  'basis-matrix': 'basis matrix',
+  coefficients: 'coefficients',
+  blending: 'blending functions',
+  'per-axis': 'coordinates against t',
+  notes: 'what the numbers say',
+};
+
+export function titleFor(step: LessonStep): string {
+  return VIEW_TITLES[step.title] ?? step.title;
+}
+
+/** Scales the stage to fit the window, letterboxed. */
+export function fitStage(stage: HTMLElement): void {
+  const scale = Math.min(window.innerWidth / STAGE_WIDTH, window.innerHeight / STAGE_HEIGHT);
+  stage.style.setProperty('--stage-scale', String(scale));
+  stage.style.setProperty('--stage-left', `${(window.innerWidth - STAGE_WIDTH * scale) / 2}px`);
+  stage.style.setProperty('--stage-top', `${(window.innerHeight - STAGE_HEIGHT * scale) / 2}px`);
+}
+
+/** A full-screen layer (overview, help, black); one at a time; Esc or the same key closes it. */
+export function showLayer(kind: 'overview' | 'help' | 'black', onPick: (lesson: string) => void): HTMLElement {
+  document.querySelector('.present-layer')?.remove();
+  const layer = el('div', { className: `present-layer layer-${kind}`, attrs: { 'data-role': `layer-${kind}`, role: kind === 'black' ? 'presentation' : 'dialog', 'aria-label': kind } });
+  if (kind === 'overview') {
+    const grid = el('ol', { className: 'overview-grid' });
+    for (const l of allLessons()) {
+      const button = el('button', { className: 'overview-card', attrs: { type: 'button', 'data-lesson-card': l.id } }, el('strong', { text: l.title }), el('span', { text: `${lessonSteps(l).length} steps` }));
+      button.addEventListener('click', () => onPick(l.id));
+      grid.append(el('li', {}, button));
+    }
+    layer.append(el('h2', { text: 'All lessons' }), grid);
+  } else if (kind === 'help') {
+    const keys: [string, string][] = [
+      ['→  Space  PageDown  N', 'next step'], ['←  PageUp  P', 'previous step'], ['Home / End', 'first / last step'],
+      ['O', 'overview of all lessons'], ['B', 'black screen'], ['F', 'full screen'], ['S', 'speaker notes window'], ['?', 'this help'], ['Esc', 'leave presentation mode'],
+    ];
+    layer.append(el('h2', { text: 'Keys' }), el('dl', { className: 'key-help' }, ...keys.flatMap(([k, v]) => [el('dt', { text: k }), el('dd', { text: v })])));
+  }
+  document.body.append(layer);
+  layer.querySelector<HTMLElement>('button')?.focus();
+  return layer;
+}
+
+export function closeLayer(): boolean {
+  const layer = document.querySelector('.present-layer');
+  layer?.remove();
+  return Boolean(layer);
+}
+
+export const PRESENT_CHANNEL = 'spline-lab-present';
+export type PresentMessage = { type: 'position'; lesson: string; step: number; total: number; title: string; notes: string; next?: string } | { type: 'command'; action: 'next' | 'prev' } | { type: 'hello' };

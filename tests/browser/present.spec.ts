@@ -1,0 +1,117 @@
+import { expect, openLesson, test } from './fixtures';
+
+test.describe('presentation mode', () => {
+  test('P enters, clicker keys step through Hermite, the URL follows, back restores, Esc leaves', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    await page.keyboard.press('p');
+    await expect(page).toHaveURL(/#\/hermite\/1$/);
+    await expect(page.locator('body')).toHaveClass(/presenting/);
+    await expect(page.locator('[data-role="step"]')).toContainText('1 / 7');
+    await page.keyboard.press('PageDown');
+    await expect(page).toHaveURL(/#\/hermite\/2$/);
+    await expect(page.locator('[data-view="equations"]')).toBeVisible();
+    await expect(page.locator('[data-view="basis-matrix"]')).toBeHidden();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press(' ');
+    await expect(page).toHaveURL(/#\/hermite\/4$/);
+    await expect(page.locator('[data-view="basis-matrix"]')).toBeVisible();
+    await page.keyboard.press('PageUp');
+    await expect(page).toHaveURL(/#\/hermite\/3$/);
+    await expect(page.locator('[data-view="constraint-matrix"]')).toBeVisible();
+    await page.goBack();
+    await expect(page).toHaveURL(/#\/hermite\/4$/);
+    await expect(page.locator('[data-role="step"]')).toContainText('4 / 7');
+    await page.keyboard.press('End');
+    await expect(page).toHaveURL(/#\/hermite\/7$/);
+    await page.keyboard.press('Home');
+    await expect(page).toHaveURL(/#\/hermite\/1$/);
+    await page.keyboard.press('Escape');
+    await expect(page).toHaveURL(/#\/hermite$/);
+    await expect(page.locator('body')).not.toHaveClass(/presenting/);
+    await expect(page.locator('[data-view="basis-matrix"]')).toBeVisible();
+  });
+
+  test('a link to a step opens it; keys are ignored while typing; overview, help and black screen', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    await page.goto('./#/hermite/5');
+    await expect(page.locator('[data-view="coefficients"]')).toBeVisible();
+    await expect(page.locator('[data-view="equations"]')).toBeHidden();
+    // The stage text is at least 28 px before scaling.
+    const size = await page.locator('main').evaluate((m) => parseFloat(getComputedStyle(m).fontSize));
+    expect(size).toBeGreaterThanOrEqual(28);
+    await page.keyboard.press('o');
+    await expect(page.locator('[data-role="layer-overview"]')).toBeVisible();
+    await page.locator('[data-lesson-card="bezier"]').click();
+    await expect(page).toHaveURL(/#\/bezier\/1$/);
+    await page.keyboard.press('b');
+    await expect(page.locator('[data-role="layer-black"]')).toBeVisible();
+    await page.keyboard.press('b');
+    await expect(page.locator('[data-role="layer-black"]')).toHaveCount(0);
+    await page.keyboard.press('?');
+    await expect(page.locator('[data-role="layer-help"]')).toContainText('PageDown');
+    await page.keyboard.press('Escape');
+    await expect(page.locator('[data-role="layer-help"]')).toHaveCount(0);
+    await page.keyboard.press('Escape');
+    await openLesson(page, 'hermite');
+    const field = page.getByRole('textbox', { name: 'P(0) x' });
+    await field.focus();
+    await page.keyboard.press('p');
+    await expect(page).toHaveURL(/#\/hermite$/);
+    await expect(field).toHaveValue('3p');
+  });
+
+  test('the speaker notes window follows the deck and can drive it', async ({ page, context, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    await page.keyboard.press('p');
+    const popupPromise = context.waitForEvent('page');
+    await page.keyboard.press('s');
+    const notes = await popupPromise;
+    await expect(notes.locator('[data-role="notes-title"]')).toContainText('1 / 7');
+    await page.keyboard.press('PageDown');
+    await expect(notes.locator('[data-role="notes-title"]')).toContainText('The constraint equations (2 / 7)');
+    await expect(notes.locator('[data-role="notes-text"]')).toContainText('Differentiate');
+    await notes.getByRole('button', { name: 'Next →' }).click();
+    await expect(page).toHaveURL(/#\/hermite\/3$/);
+  });
+});
+
+test.describe('shareable state', () => {
+  test('a copied link restores the exact state', async ({ page, context, errors }) => {
+    void errors;
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    await openLesson(page, 'hermite');
+    const field = page.getByRole('textbox', { name: "P'(1) y" });
+    await field.fill('-3/4');
+    await field.press('Enter');
+    await page.locator('[data-role="t-slider"]').fill('0.25');
+    await page.locator('[data-role="copy-link"]').click();
+    const link = await page.locator('[data-role="copy-link"]').getAttribute('data-link');
+    expect(link).toMatch(/#\/hermite\?s=v1\./);
+    const other = await context.newPage();
+    await other.goto('about:blank');
+    await other.evaluate(() => localStorage.clear()).catch(() => undefined);
+    await other.goto(link!);
+    await expect(other.getByRole('textbox', { name: "P'(1) y" })).toHaveValue('-0.75');
+    await expect(other.locator('[data-role="t-readout"]')).toContainText('t = 0.25');
+    await expect(other.locator('[data-view="coefficients"] td[data-axis="y"][data-coef="a"]')).toHaveAttribute('data-value', '-3/4');
+  });
+
+  for (const [name, bad] of [
+    ['an unknown version', 'v9.AAAA'],
+    ['malformed base64', 'v1.%%%'],
+    ['a hostile value', `v1.${Buffer.from(JSON.stringify([[['<img src=x onerror=alert(1)>', 1], [1, 1], [1, 1], [1, 1]], 0, {}])).toString('base64url')}`],
+    ['wrong shape', `v1.${Buffer.from(JSON.stringify([[[1, 2]], 'x', null])).toString('base64url')}`],
+    ['huge numbers', `v1.${Buffer.from(JSON.stringify([[[1e300, 1], [1, 1], [1, 1], [1, 1]], 0, {}])).toString('base64url')}`],
+  ]) {
+    test(`${name} in the URL shows a notice and falls back to the defaults`, async ({ page, errors }) => {
+      void errors;
+      await page.goto(`./#/hermite?s=${bad}`);
+      await expect(page.locator('[data-role="status"]')).toContainText('opens with its own numbers');
+      await expect(page.locator('[data-view="coefficients"] td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
+      expect(await page.locator('img').count()).toBe(0);
+    });
+  }
+});
