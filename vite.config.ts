@@ -4,7 +4,16 @@ import { defineConfig } from 'vitest/config';
 // a static host, or file://.
 export default defineConfig({
   base: './',
-  build: { target: 'es2022', sourcemap: false },
+  build: {
+    target: 'es2022',
+    sourcemap: false,
+    // The app, the embed page, and the <spline-lab> custom element for static course sites.
+    rollupOptions: {
+      input: { main: 'index.html', embed: 'embed.html', element: 'src/element.ts' },
+      // The element keeps a stable name so course sites can link to it.
+      output: { entryFileNames: (chunk) => (chunk.name === 'element' ? 'spline-lab.js' : 'assets/[name]-[hash].js') },
+    },
+  },
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',

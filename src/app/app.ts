@@ -40,6 +40,46 @@ function copyText(text: string): Promise<boolean> {
   return navigator.clipboard?.writeText(text).then(() => true, () => false) ?? Promise.resolve(false);
 }
 
+/** The iframe snippet for a lesson's current state and chosen views. */
+export function embedSnippet(lesson: LessonDefinition, state: MountedLesson['store']['state'], views: string[]): string {
+  const src = new URL(`embed.html${formatRoute({ lesson: lesson.id, views, state: encodeState(state) })}`, location.href).href;
+  const escape = (text: string) => text.replace(/&/g, '&amp;').replace(/"/g, '&quot;');
+  return `<iframe src="${escape(src)}" title="${escape(`Spline Lab: ${lesson.title}`)}" loading="lazy" allow="fullscreen" style="width:100%;height:640px;border:0"></iframe>`;
+}
+
+function openEmbedDialog(lesson: LessonDefinition, view: MountedLesson): void {
+  const dialog = el('dialog', { className: 'embed-dialog', attrs: { 'aria-labelledby': 'embed-title', 'data-role': 'embed-dialog' } });
+  const chosen = new Set<string>(lesson.views);
+  const code = el('textarea', { attrs: { readonly: '', rows: '5', 'aria-label': 'Embed code', 'data-role': 'embed-code' } });
+  const refresh = () => (code.value = embedSnippet(lesson, view.store.state, lesson.views.filter((v) => chosen.has(v))));
+  const boxes = lesson.views.map((name) => {
+    const box = el('input', { attrs: { type: 'checkbox', 'data-embed-view': name } });
+    box.checked = true;
+    box.addEventListener('change', () => {
+      if (box.checked) chosen.add(name);
+      else chosen.delete(name);
+      refresh();
+    });
+    return el('label', { className: 'control' }, box, ` ${name}`);
+  });
+  const copy = el('button', { className: 'btn', text: 'Copy', attrs: { type: 'button' } });
+  const said = el('span', { attrs: { role: 'status' } });
+  copy.addEventListener('click', async () => (said.textContent = (await copyText(code.value)) ? 'Copied.' : 'Select the code and copy it.'));
+  const close = el('button', { className: 'btn', text: 'Close', attrs: { type: 'button' } });
+  close.addEventListener('click', () => dialog.close());
+  dialog.addEventListener('close', () => dialog.remove());
+  dialog.append(
+    el('h2', { text: `Embed “${lesson.title}”`, attrs: { id: 'embed-title' } }),
+    el('p', { text: 'Pick the views, then paste the code into a course page. Add spline-lab-host.js to the page for automatic height.' }),
+    el('div', { className: 'controls' }, ...boxes),
+    code,
+    el('div', { className: 'controls' }, copy, close, said),
+  );
+  refresh();
+  document.body.append(dialog);
+  dialog.showModal();
+}
+
 export function startApp(app: HTMLElement): void {
   const header = el('header', { className: 'topbar' });
   const main = el('main', { attrs: { id: 'main', tabindex: '-1' } });
@@ -102,7 +142,9 @@ export function startApp(app: HTMLElement): void {
         share.dataset.link = link;
         said.textContent = (await copyText(link)) ? 'Link copied.' : `Copy this link: ${link}`;
       });
-      tools.append(present, share, said);
+      const embed = el('button', { className: 'btn', text: 'Embed', attrs: { type: 'button', 'data-role': 'embed' } });
+      embed.addEventListener('click', () => mounted && openEmbedDialog(mounted.lesson, mounted.view));
+      tools.append(present, share, embed, said);
     }
     if (prev) tools.append(el('a', { className: 'btn', text: `← ${prev.title}`, attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }));
     if (next) tools.append(el('a', { className: 'btn', text: `${next.title} →`, attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }));

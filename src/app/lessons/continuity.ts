@@ -151,6 +151,7 @@ export const continuity = defineLesson({
         'G² allows b″(0) = α²·a″(1) + β·a′(1) for some β: the extra term only changes speed along the tangent, not the bend.',
       ],
       system: bothSegments(state),
+      summary: { C: join.C, G: join.G, ...(join.alpha !== undefined ? { alpha: join.alpha } : {}) },
     };
   },
 });

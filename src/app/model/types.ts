@@ -30,6 +30,8 @@ export interface CurveShape {
   color?: number;
   /** Draw sample dots at the vertices. */
   dots?: boolean;
+  /** The polyline is separate two-point segments (vertices 0–1, 2–3, …), e.g. a marching-squares zero set. */
+  pairs?: boolean;
 }
 
 export interface Overlay {
@@ -51,6 +53,8 @@ export interface CurveScene {
   projection?: [number, number];
   /** Short status lines under the plot (deviation, counts). */
   readouts?: string[];
+  /** List the labelled shapes under the plot with their line styles (several curves at once). */
+  legend?: boolean;
   /** Range of the t-slider (default [0, 1]; [0, n] for n segments). */
   tRange?: [number, number];
 }
@@ -85,6 +89,9 @@ export interface SystemModel {
   /** A common factor pulled out of the basis for display ("1/2", "1/6"), or "1". */
   basisFactor: string;
   basisScaled: string[][];
+  /** The same for R: B-spline's sixths and thirds read as 1/6[1 4 1 0; …]. */
+  geometryMapFactor?: string;
+  geometryMapScaled?: string[][];
   derivation: DerivationStep[];
   axes: SystemAxis[];
 }
@@ -130,6 +137,8 @@ export interface LessonModel {
   /** Extra TeX blocks for the equations view (Lagrange's steps, general formulas). */
   equations?: { label: string; tex: string }[];
   badges?: Badge[];
+  /** Facts for course pages (embed API `derived`), e.g. continuity levels; JSON-safe. */
+  summary?: Record<string, number | string | boolean>;
   /** Free notes under the views (HTML-escaped text). */
   notes?: string[];
   /** A table of facts (representations lesson). */

@@ -1,0 +1,85 @@
+/**
+ * The embed page (`embed.html#/<lesson>?views=curve,coefficients&s=…&theme=…`): named views
+ * of one lesson, no chrome, and a postMessage API for course pages. Every incoming message
+ * is checked for shape and source; anything else is ignored.
+ */
+import { derivedOf } from './derived';
+import { getLesson, type LessonState } from './lesson';
+import type { LessonModel } from './model/types';
+import { sanitizeState } from './persist';
+import { parseRoute } from './route';
+import { decodeState } from './share';
+import { mountLesson, type MountedLesson } from './shell';
+import { el } from './views/registry';
+
+const PREFIX = 'spline-lab:';
+const CHANGE_THROTTLE_MS = 150;
+
+type Incoming = { type: 'spline-lab:set-state'; state: unknown } | { type: 'spline-lab:get-state'; id: string | number };
+
+function readMessage(data: unknown): Incoming | null {
+  if (typeof data !== 'object' || data === null) return null;
+  const m = data as Record<string, unknown>;
+  if (m.type === `${PREFIX}set-state` && typeof m.state === 'object' && m.state !== null) return { type: `${PREFIX}set-state`, state: m.state };
+  if (m.type === `${PREFIX}get-state` && (typeof m.id === 'string' || typeof m.id === 'number') && String(m.id).length <= 200) return { type: `${PREFIX}get-state`, id: m.id };
+  return null;
+}
+
+export function startEmbed(app: HTMLElement): void {
+  const route = parseRoute(location.hash);
+  const params = new URLSearchParams(location.hash.split('?')[1] ?? '');
+  const theme = params.get('theme');
+  if (theme === 'transparent' || theme === 'light' || theme === 'dark') document.documentElement.dataset.theme = theme;
+  document.body.classList.add('embed');
+  const lesson = getLesson(route.lesson);
+  const post = (message: object) => window.parent !== window && window.parent.postMessage(message, '*');
+  if (!lesson) {
+    app.append(el('p', { className: 'lesson-status', text: 'This embed names no known lesson. Check the lesson id after “#/”.' }));
+    return;
+  }
+  const decoded = route.state ? decodeState(lesson, route.state) : null;
+  let latest: { state: LessonState; model: LessonModel } | null = null;
+  let changeTimer = 0;
+  const onChange = (state: LessonState, model: LessonModel) => {
+    latest = { state, model };
+    if (changeTimer) return;
+    changeTimer = window.setTimeout(() => {
+      changeTimer = 0;
+      if (latest) post({ type: `${PREFIX}change`, state: latest.state, derived: derivedOf(latest.model) });
+    }, CHANGE_THROTTLE_MS);
+  };
+  const mounted: MountedLesson = mountLesson(app, lesson, {
+    only: route.views?.length ? route.views : lesson.views,
+    persist: false,
+    onChange,
+    ...(decoded && 'state' in decoded ? { initial: decoded.state } : {}),
+    ...(decoded && 'notice' in decoded ? { notice: decoded.notice } : {}),
+  });
+  document.title = `${lesson.title} — Spline Lab`;
+
+  window.addEventListener('message', (e: MessageEvent) => {
+    if (e.source !== window.parent) return;
+    const m = readMessage(e.data);
+    if (!m) return;
+    if (m.type === `${PREFIX}set-state`) {
+      const state = sanitizeState(lesson, m.state);
+      if (state) mounted.store.set(state);
+      else post({ type: `${PREFIX}error`, message: 'set-state was ignored: the state does not fit this lesson.' });
+      return;
+    }
+    const state = mounted.store.state;
+    post({ type: `${PREFIX}state`, id: m.id, state, derived: derivedOf(lesson.derive(state)) });
+  });
+
+  // Auto-height for hosts: our own message, and Canvas LMS's frame-resize message.
+  let lastHeight = 0;
+  new ResizeObserver(() => {
+    // The body's own height: the document's is never less than the iframe, so it could only grow.
+    const height = Math.ceil(document.body.scrollHeight);
+    if (height === lastHeight) return;
+    lastHeight = height;
+    post({ type: `${PREFIX}resize`, height });
+    post({ subject: 'lti.frameResize', height });
+  }).observe(document.body);
+  post({ type: `${PREFIX}ready`, lesson: lesson.id });
+}

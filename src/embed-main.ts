@@ -1,0 +1,7 @@
+import 'katex/dist/katex.min.css';
+import './styles.css';
+import './app/views';
+import './app/lessons';
+import { startEmbed } from './app/embed';
+
+startEmbed(document.getElementById('app')!);

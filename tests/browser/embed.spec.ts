@@ -1,0 +1,89 @@
+import { cubicCoefficientsExact } from '../../src/core';
+import { expect, test } from './fixtures';
+
+// The app is served at 127.0.0.1; the course page at localhost: a different origin.
+const appOrigin = (baseURL: string) => new URL(baseURL).origin;
+const hostOrigin = (baseURL: string) => appOrigin(baseURL).replace('127.0.0.1', 'localhost');
+
+type Event = { origin: string; data: { type: string; lesson?: string; height?: number; derived?: { coefficients?: Record<string, string[]> } } };
+
+test.describe('embedding in a course page', () => {
+  test('a host on another origin gets ready, resizes, sets and reads state', async ({ page, baseURL, errors }) => {
+    void errors;
+    const requests: string[] = [];
+    page.on('request', (r) => requests.push(r.url()));
+    await page.goto(`${hostOrigin(baseURL!)}/examples/host.html?embed=${encodeURIComponent(`${appOrigin(baseURL!)}/embed.html`)}`);
+    await expect.poll(() => page.evaluate(() => (window as unknown as { splineLabEvents: Event[] }).splineLabEvents.filter((e) => e.data.type === 'spline-lab:ready').map((e) => e.data.lesson).sort())).toEqual(['bezier', 'hermite']);
+    const events = () => page.evaluate(() => (window as unknown as { splineLabEvents: Event[] }).splineLabEvents);
+    expect((await events()).every((e) => e.origin === appOrigin(baseURL!))).toBe(true);
+    // The host script resized the iframe to the height the embed asked for.
+    await expect.poll(async () => {
+      const asked = (await events()).filter((e) => e.data.type === 'spline-lab:resize').map((e) => e.data.height);
+      const height = await page.locator('#hermite').evaluate((f) => parseFloat((f as HTMLIFrameElement).style.height));
+      return asked.includes(height) && height > 300;
+    }).toBe(true);
+    // Only the named views are there, and no chrome.
+    const frame = page.frameLocator('#hermite');
+    await expect(frame.locator('[data-view="curve"]')).toBeVisible();
+    await expect(frame.locator('[data-view="coefficients"]')).toBeVisible();
+    await expect(frame.locator('[data-view="basis-matrix"]')).toHaveCount(0);
+    await expect(frame.locator('.topbar')).toHaveCount(0);
+
+    // set-state, then get-state: the derived coefficients are the core's.
+    const state = { points: [[0, 0], [4, 1], [2, -1], [1, 3]], t: 0.5, options: {} };
+    await page.evaluate((s) => (document.getElementById('hermite') as HTMLIFrameElement).contentWindow!.postMessage({ type: 'spline-lab:set-state', state: s }, '*'), state);
+    await expect(frame.locator('td[data-axis="x"][data-coef="a"]')).toHaveAttribute('data-value', cubicCoefficientsExact('hermite', [0, 4, 2, 1])[0]!.toString());
+    const reply = (await page.evaluate(() => (window as unknown as { askState: (f: string, id: string) => Promise<Event['data']> }).askState('hermite', 'q1'))) as Event['data'];
+    expect(reply.derived!.coefficients).toEqual({
+      x: cubicCoefficientsExact('hermite', [0, 4, 2, 1]).map(String),
+      y: cubicCoefficientsExact('hermite', [0, 1, -1, 3]).map(String),
+    });
+    // A change event followed the committed change.
+    await expect.poll(async () => (await events()).some((e) => e.data.type === 'spline-lab:change' && e.data.derived?.coefficients?.x?.[0] === cubicCoefficientsExact('hermite', [0, 4, 2, 1])[0]!.toString())).toBe(true);
+    // No request left the two origins.
+    expect(requests.filter((u) => !u.startsWith(appOrigin(baseURL!)) && !u.startsWith(hostOrigin(baseURL!)) && !u.startsWith('data:') && !u.startsWith('about:'))).toEqual([]);
+  });
+
+  test('hostile and malformed messages are ignored; the embed keeps working', async ({ page, baseURL, errors }) => {
+    void errors;
+    await page.goto(`${hostOrigin(baseURL!)}/examples/host.html?embed=${encodeURIComponent(`${appOrigin(baseURL!)}/embed.html`)}`);
+    const frame = page.frameLocator('#hermite');
+    await expect(frame.locator('td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
+    await page.evaluate(() => {
+      const w = (document.getElementById('hermite') as HTMLIFrameElement).contentWindow!;
+      const junk: unknown[] = [null, 42, 'spline-lab:set-state', { type: 'spline-lab:set-state' }, { type: 'spline-lab:set-state', state: { points: '<img src=x onerror=alert(1)>' } },
+        { type: 'spline-lab:set-state', state: { points: [[NaN, 1], [1, 1], [1, 1], [1, 1]], t: 0, options: {} } }, { type: 'spline-lab:get-state' }, { type: 'spline-lab:get-state', id: { toString: null } }, { type: '__proto__' }];
+      for (const m of junk) {
+        try { w.postMessage(m, '*'); } catch { /* uncloneable: the browser refuses, fine */ }
+      }
+    });
+    await page.waitForTimeout(300);
+    await expect(frame.locator('td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
+    await expect(frame.locator('img')).toHaveCount(0);
+  });
+
+  test('the custom element renders inside a shadow root, untouched by hostile host CSS', async ({ page, errors }) => {
+    void errors;
+    await page.goto('./examples/element.html');
+    const element = page.locator('spline-lab');
+    await expect(element.locator('[data-view="curve"]')).toBeVisible();
+    await expect(element.locator('td[data-axis="x"][data-coef="a"]')).toHaveAttribute('data-value', '3');
+    const curveStroke = await element.locator('[data-shape="curve"]').evaluate((p) => getComputedStyle(p).stroke);
+    expect(curveStroke).not.toBe('rgb(255, 0, 0)');
+    const display = await element.locator('.handle').first().evaluate((h) => getComputedStyle(h).display);
+    expect(display).not.toBe('none');
+  });
+
+  test('the Embed button gives an iframe snippet with title, lazy loading and fullscreen', async ({ page, errors }) => {
+    void errors;
+    await page.goto('./#/hermite');
+    await page.locator('[data-role="embed"]').click();
+    await page.locator('[data-embed-view="blending"]').uncheck();
+    const code = await page.locator('[data-role="embed-code"]').inputValue();
+    expect(code).toMatch(/^<iframe src="[^"]*embed\.html#\/hermite\?views=curve%2Cequations%2Cconstraint-matrix%2Cbasis-matrix%2Ccoefficients%2Cper-axis&amp;s=v1\.[^"]+" title="Spline Lab: Hermite curves" loading="lazy" allow="fullscreen"/);
+    const src = /src="([^"]+)"/.exec(code)![1]!.replace(/&amp;/g, '&');
+    await page.goto(src);
+    await expect(page.locator('[data-view="blending"]')).toHaveCount(0);
+    await expect(page.locator('[data-view="per-axis"]')).toBeVisible();
+  });
+});
