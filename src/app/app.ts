@@ -5,6 +5,7 @@
 import { allLessons, getLesson, lessonSteps, type LessonDefinition } from './lesson';
 import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
 import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
+import { isOwnUrlState, rememberUrlState } from './persist';
 import { decodeState, encodeState } from './share';
 import { mountLesson, toc, type MountedLesson } from './shell';
 import { el } from './views/registry';
@@ -103,7 +104,9 @@ export function startApp(app: HTMLElement): void {
     urlTimer = window.setTimeout(() => {
       urlTimer = 0;
       if (!mounted) return;
-      go({ ...currentRoute(), lesson: mounted.lesson.id, state: encodeState(mounted.view.store.state) }, true);
+      const encoded = encodeState(mounted.view.store.state);
+      rememberUrlState(mounted.lesson.id, encoded);
+      go({ ...currentRoute(), lesson: mounted.lesson.id, state: encoded }, true);
     }, URL_THROTTLE_MS);
   };
 
@@ -179,7 +182,8 @@ export function startApp(app: HTMLElement): void {
       return;
     }
     document.title = `${lesson.title} — Spline Lab`;
-    const decoded = r.state ? decodeState(lesson, r.state) : null;
+    // Our own last link (a reload) yields to the saved state, which may be newer; a foreign link wins.
+    const decoded = r.state && !isOwnUrlState(lesson.id, r.state) ? decodeState(lesson, r.state) : null;
     const view = mountLesson(main, lesson, {
       ...(decoded && 'state' in decoded ? { initial: decoded.state } : {}),
       ...(decoded && 'notice' in decoded ? { notice: decoded.notice } : {}),

@@ -66,6 +66,8 @@ export interface LessonDefinition {
   controls?: Control[];
   /** Where a dragged handle with this id puts the state. */
   moveHandle?: (state: LessonState, id: string, position: number[]) => LessonState;
+  /** Where dragging mark `mark` of the blending plot (a knot) to parameter t puts the state; marks are draggable only with this. */
+  moveMark?: (state: LessonState, mark: number, t: number) => LessonState;
   /** A control just set option `key`: the state made consistent with it (e.g. points added or dropped for a new count). */
   onOptionChange?: (state: LessonState, key: string) => LessonState;
   /** Presentation steps in the lecture's order; by default the idea, then one view at a time. */

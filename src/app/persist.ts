@@ -68,3 +68,22 @@ export function clearState(lessonId: string): void {
   pending.delete(lessonId);
   storage()?.removeItem(PREFIX + lessonId);
 }
+
+const URL_PREFIX = 'spline-lab:v1:url:';
+
+/**
+ * The state this tab last wrote into the address bar. A reload brings that link back, but
+ * localStorage may hold a newer state (the bar is updated at most once a second): a link
+ * equal to our own last write is ours, and the saved state wins over it.
+ */
+export function rememberUrlState(lessonId: string, encoded: string): void {
+  try {
+    storage()?.setItem(URL_PREFIX + lessonId, encoded);
+  } catch {
+    // storage disabled: links still work, reloads may be a second behind
+  }
+}
+
+export function isOwnUrlState(lessonId: string, encoded: string): boolean {
+  return storage()?.getItem(URL_PREFIX + lessonId) === encoded;
+}

@@ -4,6 +4,7 @@
  */
 import { allLessons, getLesson, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
 import type { LessonModel } from './model/types';
+import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
 import { Store } from './store';
 import { createView, el, type ViewContext, type ViewInstance } from './views/registry';
@@ -166,7 +167,11 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     return { panel, name, view: createView(name, panel, ctx) };
   });
   // The idea sits beside the curve, so the curve is on screen from the first moment (slide-like).
-  if (!options.only) grid.insertBefore(idea, views.find((v) => v.name !== 'curve')?.panel ?? null);
+  if (!options.only) {
+    grid.insertBefore(idea, views.find((v) => v.name !== 'curve')?.panel ?? null);
+    for (const { panel, name } of views) addPanelTools(panel, name, lesson);
+    controls.append(stateFileTools(lesson, store, status));
+  }
 
   let good: { state: LessonState; model: LessonModel } | null = null;
   const render = (state: LessonState) => {
@@ -192,6 +197,53 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   store.subscribe(render);
   store.flush();
   return { root, store, dispose: () => store.dispose() };
+}
+
+const TEX_VIEWS: ViewName[] = ['equations', 'constraint-matrix', 'basis-matrix', 'coefficients'];
+
+/** Export buttons in a panel's heading: the curve as SVG/PNG, the maths as TeX. */
+function addPanelTools(panel: HTMLElement, name: ViewName, lesson: LessonDefinition): void {
+  const heading = panel.querySelector('.panel-title');
+  if (!heading) return;
+  const tools = el('span', { className: 'panel-tools' });
+  const button = (text: string, role: string, run: () => unknown) => {
+    const b = el('button', { className: 'btn btn-small', text, attrs: { type: 'button', 'data-role': role } });
+    b.addEventListener('click', () => void run());
+    tools.append(b);
+    return b;
+  };
+  if (name === 'curve') {
+    const svgOf = () => panel.querySelector<SVGSVGElement>('svg.curve-svg')!;
+    button('SVG', 'export-svg', () => downloadSvg(svgOf(), `${lesson.id}-curve`));
+    button('PNG ×2', 'export-png', () => downloadPng(svgOf(), `${lesson.id}-curve`));
+  }
+  if (TEX_VIEWS.includes(name)) {
+    const copy = button('Copy TeX', 'copy-tex', async () => {
+      const ok = await navigator.clipboard?.writeText(panelTeX(panel)).then(() => true, () => false);
+      copy.textContent = ok ? 'Copied' : 'Copy failed';
+      setTimeout(() => (copy.textContent = 'Copy TeX'), 1500);
+    });
+  }
+  if (tools.childElementCount) heading.append(tools);
+}
+
+/** Save the state as a JSON file, and load one back (validated like a link). */
+function stateFileTools(lesson: LessonDefinition, store: Store<LessonState>, status: HTMLElement): HTMLElement {
+  const save = el('button', { className: 'btn', text: 'Save state', attrs: { type: 'button', 'data-role': 'save-state' } });
+  save.addEventListener('click', () => downloadState(lesson, store.state));
+  const input = el('input', { attrs: { type: 'file', accept: 'application/json,.json', 'data-role': 'load-state', 'aria-label': 'Load a saved state' } });
+  input.addEventListener('change', async () => {
+    const file = input.files?.[0];
+    if (!file) return;
+    const result = readStateFile(lesson, await file.text());
+    input.value = '';
+    if (typeof result === 'string') status.textContent = result;
+    else {
+      status.textContent = '';
+      store.set(result);
+    }
+  });
+  return el('span', { className: 'state-file' }, save, el('label', { className: 'btn file-label' }, 'Load state', input));
 }
 
 function hasPart(model: LessonModel, view: ViewName): boolean {

@@ -33,6 +33,23 @@ export function curvatureAt(coefficients: AxisCoefficients, t: number): number {
   return Math.hypot(vy * az - vz * ay, vz * ax - vx * az, vx * ay - vy * ax) / speed ** 3;
 }
 
+/**
+ * Torsion at t: how fast the curve twists out of the plane of x′ and x″,
+ * τ = (x′ × x″) · x‴ / |x′ × x″|². A curve lies in one plane exactly when τ is 0 wherever it
+ * bends; 2D data counts as z = 0. Returns 0 where x′ × x″ vanishes (a straight stretch, or a
+ * stop), where torsion is undefined.
+ */
+export function torsionAt(coefficients: AxisCoefficients, t: number): number {
+  const in3D = (d: number[]) => [d[0] ?? 0, d[1] ?? 0, d[2] ?? 0];
+  const [v, a, j] = [1, 2, 3].map((k) => in3D(derivativeAt(coefficients, t, k))) as [number[], number[], number[]];
+  const dot = (u: number[], w: number[]) => u[0]! * w[0]! + u[1]! * w[1]! + u[2]! * w[2]!;
+  const cross = [v[1]! * a[2]! - v[2]! * a[1]!, v[2]! * a[0]! - v[0]! * a[2]!, v[0]! * a[1]! - v[1]! * a[0]!];
+  const crossSquared = dot(cross, cross);
+  // Relative test: rounding leaves a tiny cross product on a straight line, and dividing by it is noise.
+  if (crossSquared === 0 || crossSquared <= 1e-24 * dot(v, v) * dot(a, a)) return 0;
+  return dot(cross, j) / crossSquared;
+}
+
 // Five-point Gauss–Legendre nodes and weights on [−1, 1].
 const GL_NODES = [0, -0.5384693101056831, 0.5384693101056831, -0.906179845938664, 0.906179845938664];
 const GL_WEIGHTS = [0.5688888888888889, 0.47862867049936647, 0.47862867049936647, 0.23692688505618908, 0.23692688505618908];

@@ -1,4 +1,4 @@
-import { SplineError, flattenFunction, maxDeviation, pointAt, uniformParams } from '../../core';
+import { SplineError, evalPoly, flattenFunction, maxDeviation, uniformParams } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
@@ -18,7 +18,6 @@ const ADAPTIVE_MIN_DEPTH = 2;
 const significant = (x: number) => formatNumber(Number(x.toPrecision(3)), 8);
 
 interface Polyline {
-  params: number[];
   points: number[][];
   deviation: number;
 }
@@ -27,13 +26,49 @@ type Curve = (t: number) => readonly [number, number];
 
 function uniformPolyline(curve: Curve, count: number): Polyline {
   const params = uniformParams(0, 1, count);
-  return { params, points: params.map((t) => [...curve(t)]), deviation: maxDeviation(curve, params) };
+  return { points: params.map((t) => [...curve(t)]), deviation: maxDeviation(curve, params) };
 }
 
 function adaptivePolyline(curve: Curve, tolerance: number): Polyline {
   const { points, params } = flattenFunction(curve, 0, 1, tolerance, ADAPTIVE_MIN_DEPTH);
   const pairs = params.map((_, i) => [points[2 * i]!, points[2 * i + 1]!]);
-  return { params, points: pairs, deviation: maxDeviation(curve, params) };
+  return { points: pairs, deviation: maxDeviation(curve, params) };
+}
+
+/** Tolerances tried for a target deviation, largest first, as factors 2^(k/4) from 8 down to 1/16. */
+const TOLERANCE_FACTORS = Array.from({ length: 29 }, (_, i) => 2 ** ((12 - i) / 4));
+
+/**
+ * Adaptive sampling that stays within `deviation`, at the largest tolerance tried that does (so
+ * with about the fewest samples; larger tolerances are also the cheap ones to try), or null.
+ */
+function adaptiveWithin(curve: Curve, deviation: number): Polyline | null {
+  for (const factor of TOLERANCE_FACTORS) {
+    const candidate = adaptivePolyline(curve, deviation * factor);
+    if (candidate.deviation <= deviation) return candidate;
+  }
+  return null;
+}
+
+/** Below this the polyline is the curve, to rounding: a straight segment. */
+const STRAIGHT = 1e-9;
+
+function comparison(curve: Curve, shown: Polyline, adaptive: boolean, tolerance: number): string[] {
+  if (shown.deviation < STRAIGHT) return ['This curve is straight: any two samples draw it exactly.'];
+  if (adaptive) {
+    const sameBudget = uniformPolyline(curve, shown.points.length);
+    return [
+      `Adaptive at tolerance ${significant(tolerance)}: ${shown.points.length} samples, max deviation ${significant(shown.deviation)}.`,
+      `Uniform with the same ${shown.points.length} samples: max deviation ${significant(sameBudget.deviation)}.`,
+    ];
+  }
+  const matching = adaptiveWithin(curve, shown.deviation);
+  return [
+    `Uniform with ${shown.points.length} samples: max deviation ${significant(shown.deviation)}.`,
+    matching
+      ? `Adaptive sampling needs ${matching.points.length} samples to stay within the same deviation (it reaches ${significant(matching.deviation)}).`
+      : 'Adaptive sampling found no tolerance that stays within the same deviation.',
+  ];
 }
 
 function optionProblem(state: LessonState): string | null {
@@ -53,16 +88,16 @@ export const drawing = defineLesson({
   title: 'Drawing a curve',
   order: 1,
   intro:
-    '<p>A screen cannot draw a curve, only straight lines. So every program that shows a curve does the same two things: it works out a few points on it (<strong>samples</strong>) and joins neighbours with straight segments. ' +
-    'The question is how many samples, and where. Too few and the polyline cuts corners; the <strong>maximum deviation</strong> below measures by how much, in the same units as the grid.</p>' +
-    '<p><strong>Uniform</strong> sampling spaces the parameter evenly and spends as many points on straight stretches as on tight bends. <strong>Adaptive</strong> sampling keeps splitting a piece in half until the curve’s midpoint is within a tolerance of the segment’s midpoint, so points gather where the curve bends. ' +
-    'Drag the four control points of this cubic to make the bend sharper and watch both numbers.</p>',
+    '<p>A screen draws only straight lines, so a program shows a curve by computing points on it (<strong>samples</strong>) and joining neighbours. ' +
+    'The <strong>maximum deviation</strong> says how far the polyline strays from the curve, in grid units. <strong>Uniform</strong> sampling steps t evenly; ' +
+    '<strong>adaptive</strong> sampling halves each piece until its midpoint is within a tolerance, so you choose the error and it finds the count. Drag the control points to sharpen the bend.</p>',
   initial: () => ({
-    points: [[0, 0], [1, 4], [4, 4], [5, 0]],
+    points: [[0, 0], [4, 5], [1, 5], [5, 0]],
     t: 0,
-    options: { sampling: 'uniform', samples: 6, tolerance: 0.05 },
+    options: { sampling: 'uniform', samples: 8, tolerance: 0.05 },
   }),
   views: ['curve', 'notes'],
+  viewTitles: { notes: 'Uniform or adaptive' },
   controls: [
     {
       type: 'select',
@@ -89,32 +124,18 @@ export const drawing = defineLesson({
     const tolerance = state.options.tolerance as number;
     const adaptive = state.options.sampling === 'adaptive';
     const segment = segmentCoefficients('bezier', state.points);
-    const curve: Curve = (t) => {
-      const [x, y] = pointAt(segment, t) as [number, number];
-      return [x, y];
-    };
+    // Straight Horner per axis: the comparisons below evaluate the curve tens of thousands of times a frame.
+    const curve: Curve = (t) => [evalPoly(segment[0]!, t), evalPoly(segment[1]!, t)];
 
-    const uniform = uniformPolyline(curve, samples);
-    const tolerated = adaptivePolyline(curve, tolerance);
-    const shown = adaptive ? tolerated : uniform;
+    const shown = adaptive ? adaptivePolyline(curve, tolerance) : uniformPolyline(curve, samples);
     const count = shown.points.length;
     const handles: Handle[] = state.points.map((p, i) => ({ id: HANDLE_IDS[i]!, label: LABELS[i]!, position: p, color: i, kind: 'point', row: i }));
 
-    // The two fair comparisons: the same deviation for fewer points, or the same points for a smaller deviation.
-    const matchingDeviation = adaptivePolyline(curve, Math.max(uniform.deviation, 1e-9));
-    const sameBudget = uniformPolyline(curve, tolerated.points.length);
-    const notes = adaptive
-      ? [
-          `Adaptive at tolerance ${significant(tolerance)}: ${tolerated.points.length} samples, max deviation ${significant(tolerated.deviation)}.`,
-          `Uniform with the same ${tolerated.points.length} samples: max deviation ${significant(sameBudget.deviation)}.`,
-        ]
-      : [
-          `Uniform with ${samples} samples: max deviation ${significant(uniform.deviation)}.`,
-          `Adaptive at tolerance ${significant(uniform.deviation)} (that deviation as its target): ${matchingDeviation.points.length} samples, measured deviation ${significant(matchingDeviation.deviation)}.`,
-        ];
+    const notes = comparison(curve, shown, adaptive, tolerance);
     notes.push(
-      'Adaptive sampling tests each piece only at its midpoint, so its measured deviation can come out a little above or below the tolerance.',
-      'Try: drag p₁ and p₂ close together over the middle to make a sharp corner; uniform sampling needs many more samples to follow it.',
+      'The adaptive test looks only at each piece’s midpoint, so its measured deviation can land a little above or below the tolerance.',
+      'On a single cubic neither always wins. Uniform t already crowds samples into tight bends, because the parameter slows down there; and halving gives a symmetric curve 3, 5, 9, 17… samples. ' +
+        'Adaptive sampling’s strength is that you state the error you accept and it finds the count, for any curve at any zoom: this app draws its curves that way, to a third of a pixel.',
     );
 
     return {

@@ -4,3 +4,8 @@ import './catmull-rom';
 import './bezier';
 import './continuity';
 import './lagrange';
+import './drawing';
+import './representations';
+import './bspline';
+import './degree';
+import './compare';

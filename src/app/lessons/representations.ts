@@ -1,4 +1,4 @@
-import { SplineError, marchingSquares, maxDeviation, pointAt, polyToTeX, uniformParams, type Bounds, type Rational } from '../../core';
+import { SplineError, derivativeAt, marchingSquares, maxDeviation, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type Rational } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { exactValue } from '../model/cubic';
@@ -11,9 +11,9 @@ type Criterion = 'Flexibility' | 'Efficiency' | 'Usability' | 'Boundary constrai
 type Plane = (s: number) => readonly [number, number];
 
 const FORMS: { value: Form; label: string; head: string }[] = [
-  { value: 'explicit', label: 'explicit y = f(x)', head: 'Explicit y = f(x)' },
-  { value: 'implicit', label: 'implicit f(x, y) = 0', head: 'Implicit f(x, y) = 0' },
-  { value: 'parametric', label: 'parametric (x(t), y(t))', head: 'Parametric (x(t), y(t))' },
+  { value: 'explicit', label: 'explicit y = f(x)', head: 'Explicit' },
+  { value: 'implicit', label: 'implicit f(x, y) = 0', head: 'Implicit' },
+  { value: 'parametric', label: 'parametric (x(t), y(t))', head: 'Parametric' },
 ];
 const SHAPES: { value: ShapeName; label: string }[] = [
   { value: 'parabola', label: 'parabola' },
@@ -26,30 +26,28 @@ const REFERENCE_SAMPLES = 121;
 const MIN_GRID = 2;
 const MAX_GRID = 64;
 const MIN_SHARE = 0.05;
-/** Arrows at the ends of a parametric piece show the velocity at this scale, as the t-marker does. */
-const VELOCITY_SCALE = 1 / 3;
 
 /** The trade-offs, in our words; each demo below illustrates one cell. */
 const TRADE_OFFS: Record<Criterion, Record<Form, string>> = {
   Flexibility: {
-    explicit: 'One y for every x: no closed curves, no vertical tangents, nothing that doubles back.',
-    implicit: 'Closed curves and vertical tangents are fine, but a piece of a curve (half a circle) needs an extra inequality.',
-    parametric: 'Anything a moving point can trace, in 2D or 3D; a piece of a curve is just a shorter t-range.',
+    explicit: 'One y per x: no closed curves, no vertical tangents.',
+    implicit: 'Closed curves are fine, but a piece (half a circle) needs an extra inequality.',
+    parametric: 'Any curve a moving point traces, in 2D or 3D; a piece is a shorter t-range.',
   },
   Efficiency: {
-    explicit: 'Cheap: step x, compute y; every evaluation is a point on the curve.',
-    implicit: 'Dear to draw: search a grid for sign changes, and most evaluations land far from the curve.',
-    parametric: 'Cheap: step t, compute x and y; every evaluation is a point on the curve.',
+    explicit: 'Cheap: every evaluation is a point on the curve.',
+    implicit: 'Costly to draw: a whole grid of evaluations, most far from the curve.',
+    parametric: 'Cheap: every evaluation is a point on the curve.',
   },
   Usability: {
-    explicit: 'Easy to read: it is the graph of a function.',
-    implicit: 'The sign of f says which side of the curve a point is on, but the shape is hard to see in the formula.',
-    parametric: 'The formulas do not show the shape; dragging handles (the rest of this course) makes it usable.',
+    explicit: 'Easy to read: the graph of a function.',
+    implicit: 'Inside or outside is one sign test, but the shape is hard to see.',
+    parametric: 'The formulas hide the shape; handles to drag fix that.',
   },
   'Boundary constraints': {
-    explicit: 'End values and slopes can be set, but a slope dy/dx can never be vertical.',
-    implicit: 'Hard: the zero set has no natural ends to put conditions on.',
-    parametric: 'Easy: the end points and the velocities (x′, y′) there are plain numbers to set and match.',
+    explicit: 'End slopes dy/dx can be set, but never vertical ones.',
+    implicit: 'Hard: the zero set has no natural ends.',
+    parametric: 'Easy: end points and end velocities are plain numbers.',
   },
 };
 
@@ -57,7 +55,7 @@ const TRADE_OFFS: Record<Criterion, Record<Form, string>> = {
 interface Shape {
   /** World box the shape is shown in; the implicit grid covers it with a margin. */
   region: Bounds;
-  /** y as a function of x over a domain, and what the explicit form cannot draw. */
+  /** y as a function of x over a domain. */
   explicit: { y: (x: number) => number; domain: [number, number]; tex: string };
   implicit: { f: (x: number, y: number) => number; tex: string };
   /** Full t-range; the lesson draws the first `share` of it. */
@@ -67,9 +65,9 @@ interface Shape {
   demos: Record<Form, { criterion: Criterion; note: string }>;
 }
 
-const texNumber = (x: number) => formatNumber(x);
 /** "π", "0.5π": the end of a circle's t-range. */
 const piText = (t: number) => (Math.abs(t / Math.PI - 1) < 1e-9 ? 'π' : `${formatNumber(t / Math.PI)}π`);
+const piTeX = (t: number) => piText(t).replace('π', '\\pi');
 /** "4y − x²" from the two terms: a + b written with the sign of b. */
 const sumTeX = (a: string, b: string) => (b.startsWith('-') ? `${a} - ${b.slice(1)}` : `${a} + ${b}`);
 
@@ -79,23 +77,24 @@ function parabola(p: readonly number[]): Shape {
   const k: Rational = ey.div(ex.mul(ex));
   const half = 2 * Math.abs(px);
   const tip = 4 * py;
+  // x = px·t, y = py·t²: the lecture's x = 2t, y = t² for P = (2, 1); t = 1 is P itself.
+  const coefficients = [[px, 0], [py, 0, 0]];
   return {
     region: { xmin: -half, xmax: half, ymin: Math.min(0, tip), ymax: Math.max(0, tip) },
-    explicit: { y: (x) => (py / (px * px)) * x * x, domain: [-half, half], tex: `y = ${polyToTeX([k, ey.sub(ey), ey.sub(ey)], 'x')}` },
+    explicit: { y: (x) => (py / (px * px)) * x * x, domain: [-half, half], tex: `y = ${polyToTeX([k, ZERO, ZERO], 'x')}` },
     // Through P = (px, py): px²·y − py·x² = 0, the lecture's 4y − x² = 0 for P = (2, 1).
-    implicit: { f: (x, y) => px * px * y - py * x * x, tex: `${sumTeX(polyToTeX([ex.mul(ex), ex.sub(ex)], 'y'), polyToTeX([ey.neg(), ey.sub(ey), ey.sub(ey)], 'x'))} = 0` },
-    // x = px·t, y = py·t²: the lecture's x = 2t, y = t² for P = (2, 1); t = 1 is P itself.
+    implicit: { f: (x, y) => px * px * y - py * x * x, tex: `${sumTeX(polyToTeX([ex.mul(ex), ZERO], 'y'), polyToTeX([ey.neg(), ZERO, ZERO], 'x'))} = 0` },
     parametric: {
-      point: (t) => pointAt([[px, 0], [py, 0, 0]], t) as [number, number],
-      velocity: (t) => [px, 2 * py * t],
+      point: (t) => pointAt(coefficients, t) as [number, number],
+      velocity: (t) => derivativeAt(coefficients, t) as [number, number],
       range: [-2, 2],
-      tex: (t1) => `x = ${polyToTeX([ex, ex.sub(ex)])},\\; y = ${polyToTeX([ey, ey.sub(ey), ey.sub(ey)])},\\quad t \\in [-2,\\, ${texNumber(t1)}]`,
+      tex: (t1) => `x = ${polyToTeX([ex, ZERO])},\\; y = ${polyToTeX([ey, ZERO, ZERO])},\\quad t \\in [-2,\\, ${formatNumber(t1)}]`,
     },
     handle: { id: 'P', label: 'P', position: [px, py], color: 0, kind: 'point', row: 0 },
     demos: {
       explicit: { criterion: 'Efficiency', note: `Step x, compute y: each of the ${SAMPLES} evaluations is a point on the parabola, nothing is wasted. Switch to implicit to see what the same parabola costs on a grid.` },
       implicit: { criterion: 'Efficiency', note: 'f is evaluated at every corner of the grid, (n + 1)² times, though only the cells the parabola crosses give segments; and the curve is found only inside the grid. Move the grid slider and compare the count with the explicit form’s.' },
-      parametric: { criterion: 'Boundary constraints', note: `The arrows at the two ends of the drawn piece are the velocity (x′(t), y′(t)) = (${texNumber(px)}, ${texNumber(2 * py)}t): the very numbers a join with the next piece has to match, with no extra work.` },
+      parametric: { criterion: 'Boundary constraints', note: `The arrows at the two ends of the drawn piece are the velocity (x′(t), y′(t)) = (${formatNumber(px)}, ${polyToText([ey.add(ey), ZERO])}): the very numbers a join with the next piece has to match, with no extra work.` },
     },
   };
 }
@@ -114,7 +113,7 @@ function circle(q: readonly number[]): Shape {
       point: (t) => [r * Math.cos(t), r * Math.sin(t)],
       velocity: (t) => [-r * Math.sin(t), r * Math.cos(t)],
       range: [0, 2 * Math.PI],
-      tex: (t1) => `x = ${texNumber(r)}\\cos t,\\; y = ${texNumber(r)}\\sin t,\\quad t \\in [0,\\, ${piText(t1)}]`,
+      tex: (t1) => `x = ${formatNumber(r)}\\cos t,\\; y = ${formatNumber(r)}\\sin t,\\quad t \\in [0,\\, ${piTeX(t1)}]`,
     },
     handle: { id: 'Q', label: 'Q', position: [qx, qy], color: 1, kind: 'point', row: 1 },
     demos: {
@@ -179,6 +178,7 @@ export const representations = defineLesson({
     options: { form: 'explicit', shape: 'parabola', grid: 12, share: 0.5 },
   }),
   views: ['curve', 'equations', 'notes'],
+  viewTitles: { equations: 'The same shape, three ways', notes: 'Trade-offs' },
   controls: [
     { type: 'select', key: 'form', label: 'Form', choices: FORMS.map(({ value, label }) => ({ value, label })) },
     { type: 'select', key: 'shape', label: 'Shape', choices: SHAPES },
@@ -217,14 +217,15 @@ export const representations = defineLesson({
       overlays = [{ kind: 'grid-cells', points: gridPolyline(grid, n) }];
       readouts = [
         `${zero.evaluations} evaluations of f on a ${n} × ${n} grid`,
-        `(${corners} corners + ${zero.evaluations - corners} saddle-cell centres)`,
+        // Saddle cells cost one more evaluation each, at their centre (none for a parabola or a circle).
+        `(${n + 1}² = ${corners} grid corners${zero.evaluations > corners ? ` + ${zero.evaluations - corners} saddle-cell centres` : ''})`,
         `${pieces.length / 2} segments found`,
       ];
     } else {
       const explicit = form === 'explicit';
       const curve: Plane = explicit ? (x) => [x, shape.explicit.y(x)] : parametric.point;
       const params = explicit ? uniformParams(...shape.explicit.domain, SAMPLES) : uniformParams(parametric.range[0], t1, SAMPLES);
-      drawn = { id: 'curve', polyline: sampled(curve, params), role: 'main', dots: true, label: `the ${form} form, sampled` };
+      drawn = { id: 'curve', polyline: sampled(curve, params), role: 'samples', dots: true, label: `the ${form} form, sampled` };
       const span = explicit
         ? `x from ${formatNumber(shape.explicit.domain[0])} to ${formatNumber(shape.explicit.domain[1])}`
         : state.options.shape === 'circle'
@@ -235,9 +236,9 @@ export const representations = defineLesson({
         overlays = [parametric.range[0], t1].map((t) => {
           const at = parametric.point(t);
           const v = parametric.velocity(t);
-          return { kind: 'vector', points: [[...at], [at[0] + v[0] * VELOCITY_SCALE, at[1] + v[1] * VELOCITY_SCALE]], color: 2 };
+          return { kind: 'vector', points: [[...at], [at[0] + v[0], at[1] + v[1]]], color: 2 };
         });
-        readouts.push('arrows: velocity at the ends ÷ 3');
+        readouts.push('arrows: the velocity (x′(t), y′(t)) at both ends');
       }
     }
 
@@ -259,7 +260,7 @@ export const representations = defineLesson({
         readouts,
       },
       equations: FORMS.map((f) => {
-        const tex = `\\text{${f.value[0]!.toUpperCase()}${f.value.slice(1)}:}\\quad ${forms[f.value]}`;
+        const tex = `\\text{${f.head}:}\\quad ${forms[f.value]}`;
         return { label: f.head, tex: f.value === form ? `\\boxed{${tex}}` : tex };
       }),
       table: { head: ['', ...FORMS.map((f) => f.head)], rows },

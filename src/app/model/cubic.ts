@@ -71,6 +71,7 @@ export function systemModel(
   const system = familySystem(kind, tension);
   const family = cubicFamily(kind, tension);
   const factor = commonFactor(system.basis);
+  const mapFactor = commonFactor(system.geometryMap);
   const dim = geometry[0]?.length ?? 1;
   const axes = Array.from({ length: dim }, (_, k) => {
     const g = geometry.map((p) => exactValue(p[k]!));
@@ -99,6 +100,8 @@ export function systemModel(
     basis: strings(system.basis),
     basisFactor: factor.toString(),
     basisScaled: system.basis.map((row) => row.map((x) => x.div(factor).toString())),
+    geometryMapFactor: mapFactor.toString(),
+    geometryMapScaled: system.geometryMap.map((row) => row.map((x) => x.div(mapFactor).toString())),
     derivation,
     axes,
   };

@@ -1,7 +1,7 @@
 import { flattenCubic, rational, sampleCubic, transformCoefficients } from '../../core';
 import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import type { LessonState } from '../lesson';
-import type { CurveScene, Handle } from '../model/types';
+import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { defineView, el, setAttr, setText, svg, type ViewContext } from './registry';
 
 const W = 640;
@@ -38,9 +38,9 @@ function niceStep(span: number): number {
   return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? p * 10;
 }
 
-function pathFromPoints(points: readonly (readonly number[])[], closed = false): string {
+function pathFromPoints(points: readonly (readonly number[])[], closed = false, pairs = false): string {
   if (points.length === 0) return '';
-  const body = points.map((p, i) => `${i === 0 ? 'M' : 'L'}${p[0]!.toFixed(2)} ${p[1]!.toFixed(2)}`).join('');
+  const body = points.map((p, i) => `${i === 0 || (pairs && i % 2 === 0) ? 'M' : 'L'}${p[0]!.toFixed(2)} ${p[1]!.toFixed(2)}`).join('');
   return closed ? `${body}Z` : body;
 }
 
@@ -61,6 +61,10 @@ function segmentPath(f: Frame, segment: readonly (readonly number[])[], projecti
 
 /** Geometry entries 0–3 have their own colour; anything else is drawn neutral. */
 const geometryClass = (color: number) => (color >= 0 && color < 4 ? `g${color}` : 'gn');
+
+function shapeClass(shape: CurveShape): string {
+  return `shape shape-${shape.role}${shape.color !== undefined ? ` c${shape.color % 6}` : ''}`;
+}
 
 function describeHandle(h: Handle, projection: [number, number]): string {
   const coords = h.kind === 'tangent' && h.anchor ? h.position.map((x, k) => x - h.anchor![k]!) : h.position;
@@ -85,7 +89,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const handleLayer = svg('g', { class: 'handles' });
   plot.append(gridLayer, overlayLayer, shapeLayer, markerLayer, handleLayer);
   const caption = el('figcaption', { className: 'readouts', attrs: { 'aria-live': 'polite' } });
-  figure.append(plot, caption);
+  const legend = el('ul', { className: 'shape-legend', attrs: { 'aria-label': 'Curves on the plot' } });
+  legend.hidden = true;
+  figure.append(plot, legend, caption);
 
   const tRow = el('div', { className: 't-row' });
   const tLabel = el('label', { className: 't-label' });
@@ -245,10 +251,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
         shapeNodes.set(shape.id, path);
         shapeLayer.append(path);
       }
-      setAttr(path, 'class', `shape shape-${shape.role}${shape.color !== undefined ? ` c${shape.color % 6}` : ''}`);
+      setAttr(path, 'class', shapeClass(shape));
       const d = shape.segments
         ? shape.segments.map((s) => segmentPath(frame, s, projection)).join('')
-        : pathFromPoints((shape.polyline ?? []).map(project));
+        : pathFromPoints((shape.polyline ?? []).map(project), false, shape.pairs);
       path.setAttribute('d', d);
       if (shape.dots && shape.polyline) {
         path.setAttribute('marker-mid', 'url(#dot)');
@@ -262,6 +268,23 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
         shapeNodes.delete(id);
       }
     });
+  }
+
+  let legendKey = '';
+  /** Labelled shapes, each with a swatch styled by the same classes as its curve. */
+  function drawLegend(scene: CurveScene) {
+    const listed = scene.legend ? scene.shapes.filter((s) => s.label) : [];
+    const key = listed.map((s) => `${shapeClass(s)}:${s.label}`).join('|');
+    if (key === legendKey) return;
+    legendKey = key;
+    legend.hidden = listed.length === 0;
+    legend.replaceChildren(
+      ...listed.map((s) => {
+        const swatch = svg('svg', { viewBox: '0 0 36 12', class: 'legend-swatch', 'aria-hidden': 'true' });
+        swatch.append(svg('path', { d: 'M3 6H33', class: shapeClass(s) }));
+        return el('li', { attrs: { 'data-legend': s.id } }, swatch, ` ${s.label}`);
+      }),
+    );
   }
 
   function drawOverlays(scene: CurveScene) {
@@ -320,6 +343,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     }
   }
 
+  /** A table row takes the colour of the handle it edits (its row index if none). */
+  const rowColor = (row: number) => handles.find((h) => h.row === row)?.color ?? row % 4;
   const tableInputs = new Map<string, HTMLInputElement>();
   let tableKey = '';
   function drawTable(state: LessonState) {
@@ -335,13 +360,16 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       table.append(caption, el('thead', {}, head));
       const body = el('tbody');
       labels.forEach((label, row) => {
-        const tr = el('tr', { className: `g${row % 4}` }, el('th', { text: label, attrs: { scope: 'row' } }));
+        const tr = el('tr', {}, el('th', { text: label, attrs: { scope: 'row' } }));
         for (let k = 0; k < dim; k++) {
           const input = el('input', { attrs: { type: 'text', inputmode: 'decimal', 'aria-label': `${label} ${AXIS_NAMES[k]}`, 'data-row': String(row), 'data-axis': String(k), spellcheck: 'false' } });
           const cell = el('td', {}, input);
           input.addEventListener('change', () => commitField(input, row, k));
           input.addEventListener('keydown', (e) => e.key === 'Enter' && commitField(input, row, k));
-          input.addEventListener('focus', () => ctx.highlight(row));
+          input.addEventListener('focus', () => {
+            const color = rowColor(row);
+            ctx.highlight(color < 4 ? color : null);
+          });
           input.addEventListener('blur', () => ctx.highlight(null));
           tableInputs.set(`${row}:${k}`, input);
           tr.append(cell);
@@ -351,6 +379,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       table.append(body);
       tableWrap.replaceChildren(table);
     }
+    tableWrap.querySelectorAll('tbody tr').forEach((tr, row) => setAttr(tr, 'class', geometryClass(rowColor(row))));
     state.points.forEach((p, row) =>
       p.forEach((v, k) => {
         const input = tableInputs.get(`${row}:${k}`);
@@ -393,14 +422,16 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     play.textContent = 'Pause';
     play.setAttribute('aria-pressed', 'true');
     let last = performance.now();
+    const min = Number(tInput.min);
     const max = Number(tInput.max);
     const tick = (now: number) => {
       const state = ctx.getState();
       // Reduced motion: jump in tenths twice a second instead of gliding.
-      const dt = reduce ? (now - last >= 500 ? max / 10 : 0) : ((now - last) / 4000) * max;
+      const dt = reduce ? (now - last >= 500 ? (max - min) / 10 : 0) : ((now - last) / 4000) * (max - min);
       if (dt > 0) {
         last = now;
-        const next = state.t + dt > max + 1e-9 ? 0 : Math.min(max, state.t + dt);
+        const t = Math.min(Math.max(state.t, min), max);
+        const next = t + dt > max + 1e-9 ? min : Math.min(max, t + dt);
         ctx.setState({ ...state, t: Number(next.toFixed(4)) });
       }
       playing = requestAnimationFrame(tick);
@@ -430,11 +461,15 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawTable(state);
       setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}`);
       caption.replaceChildren(...(scene.readouts ?? []).map((r) => el('span', { text: r })));
-      const tMax = String(scene.tRange?.[1] ?? 1);
-      setAttr(tInput, 'max', tMax);
-      if (document.activeElement !== tInput || tInput.value !== String(state.t)) tInput.value = String(state.t);
-      setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(state.t)}`);
-      setText(tReadout, scene.marker ? `t = ${formatNumber(state.t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(state.t, 2)}`);
+      drawLegend(scene);
+      const [tMin, tMax] = scene.tRange ?? [0, 1];
+      setAttr(tInput, 'min', String(tMin));
+      setAttr(tInput, 'max', String(tMax));
+      // A t left over from another range (a lesson switching modes) is shown where the lesson clamps it.
+      const t = Math.min(Math.max(state.t, tMin), tMax);
+      if (document.activeElement !== tInput || tInput.value !== String(t)) tInput.value = String(t);
+      setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(t)}`);
+      setText(tReadout, scene.marker ? `t = ${formatNumber(t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(t, 2)}`);
       tRow.hidden = !scene.marker;
     },
   };

@@ -89,7 +89,10 @@ function createConstraintMatrix(root: HTMLElement) {
       const c = matrixTeX(system.constraintMatrix);
       const unknowns = matrixTeX(UNKNOWNS.map((u) => [u]));
       const isIdentity = system.geometryMap.every((row, i) => row.every((x, j) => x === (i === j ? '1' : '0')));
-      const rhs = isIdentity ? geometryVectorTeX(system) : `${matrixTeX(system.geometryMap.map((r) => r.map(fractionTeX)))}${geometryVectorTeX(system)}`;
+      // R with its common factor pulled out, as M is: 1/6[1 4 1 0; …] reads better than sixths in every cell.
+      const { geometryMapFactor: k, geometryMapScaled: scaled } = system;
+      const r = k && k !== '1' && scaled ? `${fractionTeX(k)}${matrixTeX(scaled)}` : matrixTeX(system.geometryMap.map((row) => row.map(fractionTeX)));
+      const rhs = isIdentity ? geometryVectorTeX(system) : `${r}${geometryVectorTeX(system)}`;
       renderTeX(symbolic, `\\underbrace{${c}}_{C}${unknowns} = ${rhs}`);
       system.axes.forEach((axis, i) => {
         let b = blocks[i];

@@ -80,11 +80,91 @@ function createPlot(root: HTMLElement, label: string) {
       return { sx, sy };
     },
     dots,
+    svg: plot,
+  };
+}
+
+/**
+ * Handles on the blending plot's interior marks (knots) when the lesson can move them:
+ * drag along t, or focus and use the arrow keys. The lesson's moveMark decides the new state.
+ */
+function createMarkHandles(plot: SVGSVGElement, ctx: ViewContext) {
+  const moveMark = ctx.lesson.moveMark;
+  const layer = svg('g', { class: 'fn-marks' });
+  plot.append(layer);
+  if (moveMark) {
+    // Handles inside make the plot a group, and sideways touch drags move knots instead of scrolling.
+    plot.setAttribute('role', 'group');
+    plot.classList.add('fn-plot-marks');
+  }
+  let range: [number, number] = [0, 1];
+  let marks: number[] = [];
+  let dragging: { mark: number; pointer: number; count: number } | null = null;
+  const toT = (clientX: number) => {
+    const m = plot.getScreenCTM();
+    const x = m ? new DOMPoint(clientX, 0).matrixTransform(m.inverse()).x : PAD.left;
+    return range[0] + ((x - PAD.left) / (W - PAD.left - PAD.right)) * (range[1] - range[0]);
+  };
+  const move = (mark: number, t: number) => {
+    if (!moveMark) return;
+    const next = moveMark(ctx.getState(), mark, t);
+    if (!ctx.lesson.validate?.(next)) ctx.setState(next);
+  };
+  plot.addEventListener('pointerdown', (e) => {
+    const knob = (e.target as Element).closest<SVGGElement>('.fn-mark');
+    if (!knob) return;
+    e.preventDefault();
+    knob.focus();
+    plot.setPointerCapture(e.pointerId);
+    dragging = { mark: Number(knob.dataset.mark), pointer: e.pointerId, count: marks.length };
+  });
+  plot.addEventListener('pointermove', (e) => {
+    if (dragging?.pointer === e.pointerId) move(dragging.mark, toT(e.clientX));
+  });
+  const end = (e: PointerEvent) => {
+    if (dragging?.pointer !== e.pointerId) return;
+    dragging = null;
+    if (plot.hasPointerCapture(e.pointerId)) plot.releasePointerCapture(e.pointerId);
+  };
+  plot.addEventListener('pointerup', end);
+  plot.addEventListener('pointercancel', end);
+  return {
+    update(nextMarks: number[], nextRange: [number, number], sx: (t: number) => number) {
+      if (!moveMark) return;
+      marks = nextMarks;
+      range = nextRange;
+      // A knot dropped on its neighbour merges with it; the drag ends there rather than carry both along.
+      if (dragging && marks.length !== dragging.count) dragging = null;
+      // The plot's ends are the curve's domain: only the marks strictly inside can move.
+      const inner = marks.map((t, mark) => ({ t, mark })).filter(({ t }) => t > range[0] && t < range[1]);
+      while (layer.children.length < inner.length) {
+        const knob = svg('g', { class: 'fn-mark', tabindex: 0, role: 'slider', 'aria-roledescription': 'draggable knot' });
+        knob.append(svg('rect', { class: 'fn-mark-hit', x: -12, y: -14, width: 24, height: 28 }), svg('path', { class: 'fn-mark-dot', d: 'M0 -9L7 3H-7Z' }));
+        knob.addEventListener('keydown', (e) => {
+          const dir = e.key === 'ArrowLeft' || e.key === 'ArrowDown' ? -1 : e.key === 'ArrowRight' || e.key === 'ArrowUp' ? 1 : 0;
+          if (!dir) return;
+          e.preventDefault();
+          const mark = Number(knob.dataset.mark);
+          const step = (range[1] - range[0]) / (e.shiftKey ? 5 : 20);
+          move(mark, marks[mark]! + dir * step);
+        });
+        layer.append(knob);
+      }
+      while (layer.children.length > inner.length) layer.lastChild!.remove();
+      inner.forEach(({ t, mark }, i) => {
+        const knob = layer.children[i] as SVGGElement;
+        knob.dataset.mark = String(mark);
+        setAttr(knob, 'transform', `translate(${sx(t).toFixed(1)} ${H - PAD.bottom + 8})`);
+        setAttr(knob, 'aria-label', `knot at t = ${formatNumber(t)}`);
+        setAttr(knob, 'aria-valuenow', formatNumber(t));
+      });
+    },
   };
 }
 
 function createBlending(root: HTMLElement, ctx: ViewContext) {
   const plot = createPlot(root, 'Blending functions');
+  const markHandles = createMarkHandles(plot.svg, ctx);
   const list = el('ul', { className: 'weights', attrs: { 'data-role': 'weights' } });
   const sum = el('p', { className: 'weight-sum', attrs: { 'data-role': 'weight-sum' } });
   const alt = el('p', { className: 'visually-hidden' });
@@ -99,6 +179,7 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
         ...(b.sampled ?? []),
       ];
       const { sx, sy } = plot.draw(series, b.range, b.t, b.marks);
+      markHandles.update(b.marks ?? [], b.range, sx);
       while (plot.dots.children.length < b.weights.length) plot.dots.append(svg('circle', { r: 5 }));
       while (plot.dots.children.length > b.weights.length) plot.dots.lastChild!.remove();
       b.weights.forEach((w, i) => {
