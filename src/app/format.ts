@@ -14,3 +14,11 @@ export function formatPoint(p: readonly number[]): string {
 }
 
 export const AXIS_NAMES = ['x', 'y', 'z'] as const;
+
+/**
+ * A coordinate as the numeric table shows it: the 12 significant digits the exact arithmetic
+ * reads (see exactValue), so the table and the fractions always agree.
+ */
+export function formatExact(x: number): string {
+  return String(Number(x.toPrecision(12)));
+}

@@ -34,7 +34,8 @@ export interface LessonStep {
 }
 
 export type Control = (
-  | { type: 'range'; key: string; label: string; min: number; max: number; step: number }
+  /** `max` may follow the state (a segment slider's range follows the number of points). */
+  | { type: 'range'; key: string; label: string; min: number; max: number | ((state: LessonState) => number); step: number }
   | { type: 'toggle'; key: string; label: string }
   | { type: 'select'; key: string; label: string; choices: { value: string; label: string }[] }
   | { type: 'button'; label: string; action: (state: LessonState) => LessonState }
@@ -72,6 +73,8 @@ export interface LessonDefinition {
   onOptionChange?: (state: LessonState, key: string) => LessonState;
   /** Presentation steps in the lecture's order; by default the idea, then one view at a time. */
   steps?: LessonStep[];
+  /** How many geometry rows a state may have; default exactly as many as `initial()`. */
+  pointRange?: [number, number];
   /** Labels of state.points rows for the numeric table. */
   pointLabels?: (state: LessonState) => string[];
   /** Validates a state (from a table edit, a link, storage); returns a message or null. */
@@ -108,4 +111,13 @@ export function lessonSteps(lesson: LessonDefinition): LessonStep[] {
     { title: lesson.title, views: withCurve ? ['curve'] : others.slice(0, 1), idea: true },
     ...others.map((v) => ({ title: v, views: withCurve ? (['curve', v] as ViewName[]) : [v] })),
   ];
+}
+
+/** Whether a state has a number of geometry rows this lesson accepts; a message if not. */
+export function checkPointCount(lesson: LessonDefinition, state: LessonState): string | null {
+  const fixed = lesson.initial().points.length;
+  const [min, max] = lesson.pointRange ?? [fixed, fixed];
+  const n = state.points.length;
+  if (n >= min && n <= max) return null;
+  return min === max ? `This lesson has exactly ${min} points.` : `Use ${min} to ${max} points.`;
 }

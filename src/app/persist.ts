@@ -1,4 +1,5 @@
-import type { LessonDefinition, LessonState } from './lesson';
+import { MAX_COORDINATE } from './input';
+import { checkPointCount, type LessonDefinition, type LessonState } from './lesson';
 
 const PREFIX = 'spline-lab:v1:lesson:';
 
@@ -20,9 +21,8 @@ export function sanitizeState(lesson: LessonDefinition, value: unknown): LessonS
   const v = value as Partial<LessonState>;
   if (!Array.isArray(v.points) || typeof v.t !== 'number' || !Number.isFinite(v.t) || typeof v.options !== 'object' || v.options === null) return null;
   const dim = base.points[0]?.length ?? 2;
-  const variableCount = base.options.pointCount === undefined ? v.points.length === base.points.length : v.points.length >= 2 && v.points.length <= 200;
-  if (!variableCount) return null;
-  const points = v.points.map((p) => (Array.isArray(p) && p.length === dim && p.every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1e9) ? [...p] : null));
+  if (v.points.length > 1000) return null;
+  const points = v.points.map((p) => (Array.isArray(p) && p.length === dim && p.every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= MAX_COORDINATE) ? [...p] : null));
   if (points.some((p) => p === null)) return null;
   const options: LessonState['options'] = {};
   for (const [key, def] of Object.entries(base.options)) {
@@ -30,7 +30,7 @@ export function sanitizeState(lesson: LessonDefinition, value: unknown): LessonS
     options[key] = typeof got === typeof def && (typeof got !== 'number' || Number.isFinite(got)) ? (got as typeof def) : def;
   }
   const state: LessonState = { points: points as number[][], t: Math.min(Math.max(v.t, 0), 1e6), options };
-  return lesson.validate?.(state) ? null : state;
+  return checkPointCount(lesson, state) || lesson.validate?.(state) ? null : state;
 }
 
 export function loadState(lesson: LessonDefinition): { state: LessonState; notice?: string } {

@@ -2,7 +2,7 @@
  * Mounting a lesson: its chrome, controls and views, and the one-way pipeline
  * inputs → state → derive (core) → views.
  */
-import { allLessons, getLesson, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
+import { allLessons, checkPointCount, getLesson, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
 import type { LessonModel } from './model/types';
 import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
@@ -49,11 +49,14 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
   };
   switch (control.type) {
     case 'range': {
-      const input = el('input', { attrs: { type: 'range', min: String(control.min), max: String(control.max), step: String(control.step), 'data-option': control.key } });
+      const maxFor = (s: LessonState) => String(typeof control.max === 'function' ? control.max(s) : control.max);
+      const input = el('input', { attrs: { type: 'range', min: String(control.min), max: maxFor(store.state), step: String(control.step), 'data-option': control.key } });
       const out = el('output');
       input.addEventListener('input', () => set(control.key, Number(input.value)));
       const label = el('label', { className: 'control' }, `${control.label} `, input, out);
       store.subscribe((s) => {
+        const max = maxFor(s);
+        if (input.max !== max) input.max = max;
         const v = String(s.options[control.key]);
         if (input.value !== v) input.value = v;
         out.textContent = v;
@@ -82,7 +85,7 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
           reportInvalid(input, (err as Error).message);
           return;
         }
-        const problem = lesson.validate?.(next) ?? null;
+        const problem = checkPointCount(lesson, next) ?? lesson.validate?.(next) ?? null;
         reportInvalid(input, problem);
         if (!problem) store.set(next);
       };
@@ -98,7 +101,7 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
       const button = el('button', { className: 'btn', text: control.label, attrs: { type: 'button' } });
       button.addEventListener('click', () => {
         const next = control.action(store.state);
-        const problem = lesson.validate?.(next) ?? null;
+        const problem = checkPointCount(lesson, next) ?? lesson.validate?.(next) ?? null;
         status.textContent = problem ?? '';
         if (!problem) store.set(next);
       });

@@ -68,7 +68,7 @@ export const bezier = defineLesson({
   ],
   pointLabels: (state) => state.points.map((_, i) => `p${i}`),
   moveHandle: (state, id, position) => withPoint(state, Number(id.slice(1)), position),
-  validate: (state: LessonState) => (state.points.length < 2 || state.points.length > MAX_POINTS ? `A Bézier curve here has 2 to ${MAX_POINTS} control points.` : null),
+  pointRange: [2, MAX_POINTS],
   derive(state) {
     const pts = state.points;
     const n = pts.length - 1;

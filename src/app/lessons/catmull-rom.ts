@@ -7,7 +7,7 @@ import { locate, windowedSegments } from '../model/spline';
 import type { Badge, Handle, Overlay } from '../model/types';
 
 const MIN_POINTS = 4;
-const MAX_POINTS = 12;
+const MAX_POINTS = 200;
 
 const initial = (): LessonState => ({
   points: [[0, 0], [1, 2], [3, 2.5], [4.5, 1], [6, 2], [7, 0]],
@@ -47,7 +47,7 @@ export const catmullRom = defineLesson({
   initial,
   views: ['curve', 'equations', 'basis-matrix', 'coefficients', 'blending', 'notes'],
   controls: [
-    { type: 'range', key: 'segment', label: 'Segment i', min: 0, max: MAX_POINTS - 2, step: 1 },
+    { type: 'range', key: 'segment', label: 'Segment i', min: 0, max: (state) => state.points.length - 2, step: 1 },
     { type: 'range', key: 'tension', label: 'Tension τ', min: 0, max: 1, step: 0.05 },
     { type: 'toggle', key: 'showTangents', label: 'Tangent at each point' },
     { type: 'button', label: 'Add a point', action: addPoint },
@@ -55,7 +55,7 @@ export const catmullRom = defineLesson({
   ],
   pointLabels: (state) => state.points.map((_, i) => `p${i}`),
   moveHandle: (state, id, position) => withPoint(state, Number(id.slice(1)), position),
-  validate: (state) => (state.points.length < MIN_POINTS || state.points.length > MAX_POINTS ? `Use ${MIN_POINTS} to ${MAX_POINTS} points.` : null),
+  pointRange: [MIN_POINTS, MAX_POINTS],
   derive(state) {
     const tension = Number(state.options.tension);
     const segments = windowedSegments('catmull-rom', state.points, tension);

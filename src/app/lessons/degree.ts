@@ -122,6 +122,7 @@ export const degree = defineLesson({
     { type: 'range', key: 'pointCount', label: 'Points n', min: MIN_POINTS, max: MAX_POINTS, step: 1 },
     { type: 'toggle', key: 'showPiecewise', label: 'Catmull-Rom cubics through the same points' },
   ],
+  pointRange: [MIN_POINTS, MAX_POINTS],
   onOptionChange: (state, key) => (key === 'pointCount' ? withPointCount(state, Number(state.options.pointCount)) : state),
   pointLabels: (state) => state.points.map((_, i) => `P${i} (t = ${i})`),
   moveHandle: (state, id, position) => withPoint(state, Number(id.slice(1)), position),

@@ -107,7 +107,7 @@ export const lagrange = defineLesson({
   ],
   pointLabels: (state) => state.points.map((_, i) => `P${i} (t = ${i})`),
   moveHandle: (state, id, position) => withPoint(state, Number(id.slice(1)), position),
-  validate: (state) => (state.points.length < MIN_POINTS || state.points.length > MAX_POINTS ? `Use ${MIN_POINTS} to ${MAX_POINTS} points.` : null),
+  pointRange: [MIN_POINTS, MAX_POINTS],
   derive(state) {
     const n = state.points.length;
     const last = n - 1;

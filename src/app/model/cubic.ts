@@ -19,7 +19,7 @@ import {
   type RationalLike,
   cubicFamily,
 } from '../../core';
-import { AXIS_NAMES } from '../format';
+import { AXIS_NAMES, formatExact } from '../format';
 import type { BlendingModel, DerivationStep, SystemModel } from './types';
 
 const CONSTRAINT_LABELS = ['X(0)', 'X(1)', "X'(0)", "X'(1)"];
@@ -60,7 +60,7 @@ const strings = (m: readonly (readonly Rational[])[]) => m.map((row) => row.map(
 
 /** A number as a student would type it, for exact arithmetic: snapped drag values stay short. */
 export function exactValue(x: number): Rational {
-  return rational(Number(x.toPrecision(12)));
+  return rational(formatExact(x));
 }
 
 export function systemModel(

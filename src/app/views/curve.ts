@@ -1,5 +1,6 @@
-import { flattenCubic, rational, sampleCubic, transformCoefficients } from '../../core';
-import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
+import { flattenCubic, sampleCubic, transformCoefficients } from '../../core';
+import { parseNumberField } from '../input';
+import { AXIS_NAMES, formatExact, formatNumber, formatPoint } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { defineView, el, setAttr, setText, svg, type ViewContext } from './registry';
@@ -72,10 +73,6 @@ function describeHandle(h: Handle, projection: [number, number]): string {
     (projection[0] !== 0 || projection[1] !== 1 ? ` (showing ${AXIS_NAMES[projection[0]]}${AXIS_NAMES[projection[1]]})` : '');
 }
 
-export function parseNumberField(text: string): number {
-  // Fractions like -1/2 are welcome; the core reads them exactly.
-  return rational(text).toNumber();
-}
 
 function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const figure = el('figure', { className: 'curve-figure' });
@@ -383,7 +380,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     state.points.forEach((p, row) =>
       p.forEach((v, k) => {
         const input = tableInputs.get(`${row}:${k}`);
-        if (input && document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = formatNumber(v, 6);
+        if (input && document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = formatExact(v);
       }),
     );
   }
