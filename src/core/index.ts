@@ -16,3 +16,4 @@ export * from './continuity';
 export * from './sampling';
 export * from './geometry';
 export * from './implicit';
+export * from './answers';

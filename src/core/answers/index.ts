@@ -1,0 +1,26 @@
+/** Self-study exercises: reading what a student types, and marking it. */
+export {
+  MAX_POLYNOMIAL_DEGREE,
+  ParseError,
+  parseNumber,
+  parsePolynomial,
+  parsePolynomialExact,
+  readNumber,
+  readPolynomial,
+  type NumberReading,
+  type PolynomialReading,
+} from './parse';
+export {
+  DECIMAL_TOLERANCE,
+  checkMatrix,
+  checkPolynomial,
+  checkVector,
+  score,
+  type EntryError,
+  type MatrixCheck,
+  type MatrixMistake,
+  type PolynomialCheck,
+  type PolynomialMistake,
+  type VectorCheck,
+  type VectorMistake,
+} from './check';
