@@ -7,7 +7,7 @@ import type { LessonModel } from './model/types';
 import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
 import { Store } from './store';
-import { createView, el, type ViewContext, type ViewInstance } from './views/registry';
+import { createView, el, keepOverflowReachable, type ViewContext, type ViewInstance } from './views/registry';
 
 export interface MountedLesson {
   root: HTMLElement;
@@ -177,9 +177,13 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   }
 
   let good: { state: LessonState; model: LessonModel } | null = null;
+  const checkOverflow = keepOverflowReachable(root);
   const render = (state: LessonState) => {
     let model: LessonModel;
     try {
+      // One gate for every way a state arrives (drag, table, control, link, storage).
+      const problem = checkPointCount(lesson, state) ?? lesson.validate?.(state) ?? null;
+      if (problem) throw new Error(problem);
       model = lesson.derive(state);
     } catch (err) {
       // Keep the last good state on screen and say why the change was refused.
@@ -194,6 +198,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       panel.hidden = !hasPart(model, name);
       if (!panel.hidden) view.update(model, state);
     }
+    checkOverflow();
     if (options.persist !== false) saveState(lesson.id, state);
     options.onChange?.(state, model);
   };

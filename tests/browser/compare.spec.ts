@@ -1,15 +1,6 @@
 import type { Page } from '@playwright/test';
 import { continuityAtJoin, cubicCoefficients, type CubicKind } from '../../src/core';
-import { dragHandle, expect, openLesson, test } from './fixtures';
-
-async function tablePoints(page: Page): Promise<number[][]> {
-  const cells = await page.locator('[data-view="curve"] .coords input').evaluateAll((inputs) =>
-    (inputs as HTMLInputElement[]).map((i) => ({ row: Number(i.dataset.row), axis: Number(i.dataset.axis), value: Number(i.value) })),
-  );
-  const points: number[][] = [];
-  for (const c of cells) (points[c.row] ??= [])[c.axis] = c.value;
-  return points;
-}
+import { dragHandle, expect, openLesson, test, tablePoints } from './fixtures';
 
 const segment = (kind: CubicKind, geometry: number[][]) => [0, 1].map((k) => cubicCoefficients(kind, geometry.map((p) => p[k]!)));
 

@@ -1,17 +1,7 @@
 import type { Page } from '@playwright/test';
 import { barycentricEval, barycentricWeights, defaultNodes, lagrangeCoefficients, lebesgueConstant, torsionAt } from '../../src/core';
 import { formatNumber, formatPoint } from '../../src/app/format';
-import { dragHandle, expect, openLesson, test } from './fixtures';
-
-/** The points as the table shows them, row by row. */
-async function tablePoints(page: Page): Promise<number[][]> {
-  const cells = await page.locator('[data-view="curve"] .coords input').evaluateAll((inputs) =>
-    (inputs as HTMLInputElement[]).map((i) => ({ row: Number(i.dataset.row), axis: Number(i.dataset.axis), value: Number(i.value) })),
-  );
-  const points: number[][] = [];
-  for (const c of cells) (points[c.row] ??= [])[c.axis] = c.value;
-  return points;
-}
+import { dragHandle, expect, openLesson, test, tablePoints } from './fixtures';
 
 /** P(t) of the one polynomial through the points at t = 0, 1, …, n − 1, by the core's barycentric form. */
 function corePoint(points: number[][], t: number): number[] {

@@ -44,3 +44,18 @@ export async function dragHandle(page: Page, id: string, dx: number, dy: number)
   for (let i = 1; i <= 8; i++) await page.mouse.move(x + (dx * i) / 8, y + (dy * i) / 8);
   await page.mouse.up();
 }
+
+/** The numeric table's values as typed text, row by row. */
+export async function tableText(page: Page): Promise<string[][]> {
+  const cells = await page.locator('[data-view="curve"] .coords input').evaluateAll((inputs) =>
+    (inputs as HTMLInputElement[]).map((i) => ({ row: Number(i.dataset.row), axis: Number(i.dataset.axis), value: i.value })),
+  );
+  const rows: string[][] = [];
+  for (const c of cells) (rows[c.row] ??= [])[c.axis] = c.value;
+  return rows;
+}
+
+/** The numeric table's points, row by row. */
+export async function tablePoints(page: Page): Promise<number[][]> {
+  return (await tableText(page)).map((row) => row.map(Number));
+}

@@ -1,19 +1,13 @@
 // Catmull-Rom, Bézier, continuity and Lagrange lessons, driven as a student would.
 import { cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
-import { dragHandle, expect, openLesson, shownCoefficients, test } from './fixtures';
+import { dragHandle, expect, openLesson, shownCoefficients, tableText, test } from './fixtures';
 import type { Page } from '@playwright/test';
-
-async function tablePoints(page: Page): Promise<string[][]> {
-  return page.locator('[data-view="curve"] .coords tbody tr').evaluateAll((rows) =>
-    rows.map((r) => [...r.querySelectorAll('input')].map((i) => (i as HTMLInputElement).value)),
-  );
-}
 
 const badge = (page: Page, label: string) => page.locator(`[data-badge="${label}"]`);
 
 test.describe('Catmull-Rom lesson', () => {
   async function expectSegmentMatchesCore(page: Page, segment: number, tension = '1/2') {
-    const pts = await tablePoints(page);
+    const pts = await tableText(page);
     const at = (j: number) => pts[Math.min(pts.length - 1, Math.max(0, j))]!;
     const window = [segment - 1, segment, segment + 1, segment + 2].map(at);
     const expected = { x: cubicCoefficientsExact('catmull-rom', window.map((p) => p[0]!), tension).map(String), y: cubicCoefficientsExact('catmull-rom', window.map((p) => p[1]!), tension).map(String) };
@@ -53,7 +47,7 @@ test.describe('Bézier lesson', () => {
     await expect(badge(page, 'Affine invariance')).toHaveAttribute('data-on', 'true');
     await dragHandle(page, 'p1', 80, 30);
     await expect(badge(page, 'Inside the convex hull')).toHaveAttribute('data-on', 'true');
-    const pts = await tablePoints(page);
+    const pts = await tableText(page);
     await expect.poll(() => shownCoefficients(page)).toEqual({
       x: cubicCoefficientsExact('bezier', pts.map((p) => p[0]!)).map(String),
       y: cubicCoefficientsExact('bezier', pts.map((p) => p[1]!)).map(String),
@@ -140,7 +134,7 @@ test.describe('Lagrange lesson', () => {
     await openLesson(page, 'lagrange');
     await page.locator('[data-option="projection"]').selectOption('xz');
     await dragHandle(page, 'p1', 50, -50);
-    const p1 = (await tablePoints(page))[1]!;
+    const p1 = (await tableText(page))[1]!;
     expect(p1[1]).toBe('1');
     expect(p1[0]).not.toBe('1');
     expect(p1[2]).not.toBe('1');

@@ -1,4 +1,4 @@
-import { SplineError, evalPoly, flattenFunction, maxDeviation, uniformParams } from '../../core';
+import { evalPoly, flattenFunction, maxDeviation, uniformParams } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
@@ -118,8 +118,6 @@ export const drawing = defineLesson({
   },
   validate: optionProblem,
   derive(state) {
-    const problem = optionProblem(state);
-    if (problem) throw new SplineError('bad-argument', problem);
     const samples = state.options.samples as number;
     const tolerance = state.options.tolerance as number;
     const adaptive = state.options.sampling === 'adaptive';

@@ -1,4 +1,5 @@
 import {
+  barycentricDerivative,
   barycentricEval,
   barycentricWeights,
   defaultNodes,
@@ -16,6 +17,7 @@ import {
 import { AXIS_NAMES, formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { exactValue } from '../model/cubic';
+import { plotReadings } from '../model/readings';
 import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
 import type { BlendingModel, CurveShape, Handle, PerAxisModel } from '../model/types';
 import { fractionTeX, geometryTeX } from '../tex';
@@ -85,6 +87,7 @@ function basisBlending(basis: readonly Rational[][], nodes: readonly number[], t
     t,
     weights: functions.map((f) => evalPoly(f.coefficients, t)),
     marks: [...nodes],
+    readings: plotReadings([nodes[0]!, nodes[nodes.length - 1]!], (u) => functions.map((f) => evalPoly(f.coefficients, u))),
   };
 }
 
@@ -178,8 +181,6 @@ function exactCurve(state: LessonState): CurveParts {
 }
 
 const NUMERIC_SAMPLES = 241;
-/** Step for the marker's central-difference tangent; small against the node spacing of 1. */
-const TANGENT_STEP = 1e-4;
 
 /** Many points: barycentric evaluation, which stays accurate where coefficients do not. */
 function numericCurve(state: LessonState): CurveParts {
@@ -192,12 +193,9 @@ function numericCurve(state: LessonState): CurveParts {
   const ts = Array.from({ length: NUMERIC_SAMPLES }, (_, i) => (last * i) / (NUMERIC_SAMPLES - 1));
   const polyline = ts.map(at);
   const unit = (i: number) => nodes.map((_, j) => (j === i ? 1 : 0));
-  const before = at(Math.max(0, state.t - TANGENT_STEP));
-  const after = at(Math.min(last, state.t + TANGENT_STEP));
-  const span = Math.min(last, state.t + TANGENT_STEP) - Math.max(0, state.t - TANGENT_STEP);
   return {
     shape: { id: 'curve', polyline, role: 'main' },
-    marker: { point: at(state.t), tangent: after.map((x, k) => (x - before[k]!) / span) },
+    marker: { point: at(state.t), tangent: axisValues.map((values) => barycentricDerivative(nodes, values, weights, state.t)) },
     extent: polyline,
     equations: [{ label: 'Sum', tex: `${AXIS_NAMES[axisIndex(state)]}(t) = \\sum_{i=0}^{${last}} ${AXIS_NAMES[axisIndex(state)]}_i L_i(t) \\quad\\text{(degree ${last}: too long to write out)}` }],
     blending: {
@@ -208,11 +206,13 @@ function numericCurve(state: LessonState): CurveParts {
       t: state.t,
       weights: nodes.map((_, i) => barycentricEval(nodes, unit(i), weights, state.t)),
       marks: [...nodes],
+      readings: plotReadings([0, last], (u) => nodes.map((_, i) => barycentricEval(nodes, unit(i), weights, u))),
     },
     perAxis: {
       axes: AXIS_NAMES.map((name, k) => ({ name, color: k, polyline: ts.map((t, i) => [t, polyline[i]![k]!]) })),
       range: [0, last],
       t: state.t,
+      readings: plotReadings([0, last], at),
     },
   };
 }

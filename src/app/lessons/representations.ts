@@ -1,4 +1,4 @@
-import { SplineError, derivativeAt, marchingSquares, maxDeviation, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type Rational } from '../../core';
+import { derivativeAt, marchingSquares, maxDeviation, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type Rational } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { exactValue } from '../model/cubic';
@@ -189,8 +189,6 @@ export const representations = defineLesson({
   moveHandle: (state, id, position) => (id === 'P' ? withPoint(state, 0, position) : id === 'Q' ? withPoint(state, 1, position) : state),
   validate: problemWith,
   derive(state) {
-    const problem = problemWith(state);
-    if (problem) throw new SplineError('bad-argument', problem);
     const form = state.options.form as Form;
     const share = state.options.share as number;
     const n = state.options.grid as number;

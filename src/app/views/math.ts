@@ -2,7 +2,7 @@
  * The KaTeX views of a cubic family's constraint system: equations, constraint matrix,
  * basis matrix (with its derivation) and coefficients. They format what the core solved.
  */
-import { fractionTeX, geometryTeX, matrixTeX, renderTeX } from '../tex';
+import { fractionTeX, geometryTeX, matrixTeX, renderTeX, texLabelText } from '../tex';
 import type { LessonModel, SystemModel } from '../model/types';
 import { defineView, el, type ViewContext } from './registry';
 
@@ -33,6 +33,17 @@ function axisGeometryNames(system: SystemModel, axis: string): string[] {
 /** A block that typesets TeX into a persistent element. */
 function texBlock(className = 'tex'): HTMLDivElement {
   return el('div', { className });
+}
+
+/** The i-th TeX block of a list, created on first use (one per axis, kept across frames). */
+function blockAt(blocks: HTMLDivElement[], container: HTMLElement, i: number): HTMLDivElement {
+  let block = blocks[i];
+  if (!block) {
+    block = texBlock();
+    blocks.push(block);
+    container.append(block);
+  }
+  return block;
 }
 
 function createEquations(root: HTMLElement, _ctx: ViewContext) {
@@ -95,12 +106,7 @@ function createConstraintMatrix(root: HTMLElement) {
       const rhs = isIdentity ? geometryVectorTeX(system) : `${r}${geometryVectorTeX(system)}`;
       renderTeX(symbolic, `\\underbrace{${c}}_{C}${unknowns} = ${rhs}`);
       system.axes.forEach((axis, i) => {
-        let b = blocks[i];
-        if (!b) {
-          b = texBlock();
-          blocks.push(b);
-          numeric.append(b);
-        }
+        const b = blockAt(blocks, numeric, i);
         const values = matrixTeX(axis.constraintValues.map((v, j) => [geometryTeX(j, fractionTeX(v))]));
         renderTeX(b, `${axis.name}\\colon\\; ${c}${matrixTeX(UNKNOWNS.map((u) => [`${u}_${axis.name.toLowerCase()}`]))} = ${values}`);
       });
@@ -154,7 +160,8 @@ function createBasisMatrix(root: HTMLElement, ctx: ViewContext) {
         legendKey = key;
         legend.replaceChildren(
           ...system.geometryLabels.map((g, j) => {
-            const chip = el('button', { className: `chip g${j}`, attrs: { type: 'button', 'data-geometry': String(j) } });
+            // The typeset label's MathML is not a name every tool reads: say it in words too.
+            const chip = el('button', { className: `chip g${j}`, attrs: { type: 'button', 'data-geometry': String(j), 'aria-label': texLabelText(g) } });
             renderTeX(chip, g, false);
             chip.addEventListener('focus', () => ctx.highlight(j));
             chip.addEventListener('blur', () => ctx.highlight(null));
@@ -169,12 +176,7 @@ function createBasisMatrix(root: HTMLElement, ctx: ViewContext) {
       const m = `${factor}${matrixTeX(columns(system.basisScaled))}`;
       renderTeX(symbolic, `M = C^{-1}R = ${m}, \\qquad ${matrixTeX(UNKNOWNS.map((u) => [u]))} = M ${geometryVectorTeX(system)}`);
       system.axes.forEach((axis, i) => {
-        let b = blocks[i];
-        if (!b) {
-          b = texBlock();
-          blocks.push(b);
-          numeric.append(b);
-        }
+        const b = blockAt(blocks, numeric, i);
         const g = matrixTeX(axis.geometry.map((v, j) => [geometryTeX(j, fractionTeX(v))]));
         const result = matrixTeX(axis.coefficients.map((v) => [fractionTeX(v)]));
         renderTeX(b, `${axis.name}\\colon\\; ${m}${g} = ${result}`);
@@ -219,6 +221,8 @@ function createCoefficients(root: HTMLElement) {
         if (!b) {
           b = texBlock();
           b.dataset.role = 'polynomial';
+          // A named maths expression: the label is the polynomial in plain text.
+          b.setAttribute('role', 'math');
           polyBlocks.push(b);
           polys.append(b);
         }
