@@ -1,19 +1,47 @@
-import { defineConfig } from 'vitest/config';
+import { defineConfig, type Plugin } from 'vitest/config';
 
-// A relative base lets the built site run from any sub-folder of a course server,
-// a static host, or file://.
-export default defineConfig({
-  base: './',
+/**
+ * Three builds into one dist/ (see the "build" script):
+ * - the app (index.html) and the embed page (embed.html), each as ONE classic script: ES
+ *   modules do not load from file://, and a course may hand the site out as a folder;
+ * - the <spline-lab> custom element as one ES module with a stable name, spline-lab.js.
+ * A relative base lets all of it run from any sub-folder of a course server or static host.
+ */
+const entry = process.env.ENTRY ?? 'app';
+
+/** Vite tags entry scripts type="module"; a classic build must load as a plain deferred script. */
+const classicScript: Plugin = {
+  name: 'spline-lab-classic-script',
+  enforce: 'post',
+  transformIndexHtml: {
+    order: 'post',
+    handler: (html) => html.replace(/<script type="module" crossorigin/g, '<script defer').replace(/ crossorigin/g, ''),
+  },
+};
+
+const page = (input: string) => ({
+  plugins: [classicScript],
   build: {
     target: 'es2022',
-    sourcemap: false,
-    // The app, the embed page, and the <spline-lab> custom element for static course sites.
+    emptyOutDir: entry === 'app',
+    rollupOptions: { input, output: { format: 'iife' as const, inlineDynamicImports: true } },
+  },
+});
+
+const element = {
+  build: {
+    target: 'es2022',
+    emptyOutDir: false,
     rollupOptions: {
-      input: { main: 'index.html', embed: 'embed.html', element: 'src/element.ts' },
-      // The element keeps a stable name so course sites can link to it.
-      output: { entryFileNames: (chunk) => (chunk.name === 'element' ? 'spline-lab.js' : 'assets/[name]-[hash].js') },
+      input: 'src/element.ts',
+      output: { format: 'es' as const, inlineDynamicImports: true, entryFileNames: 'spline-lab.js' },
     },
   },
+};
+
+export default defineConfig({
+  base: './',
+  ...(entry === 'embed' ? page('embed.html') : entry === 'element' ? element : page('index.html')),
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',

@@ -12,3 +12,14 @@ test('an unknown lesson says so and offers the list', async ({ page, errors }) =
   await page.goto('./#/no-such-lesson');
   await expect(page.locator('main')).toContainText('There is no lesson called');
 });
+
+test('the built site works from file:// (a course can hand it out as a folder)', async ({ page, errors }) => {
+  void errors;
+  const { pathToFileURL } = await import('node:url');
+  const { resolve } = await import('node:path');
+  const dist = process.env.DIST ?? 'dist';
+  await page.goto(`${pathToFileURL(resolve(dist, 'index.html')).href}#/hermite`);
+  await expect(page.locator('[data-view="coefficients"] td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
+  await page.goto(`${pathToFileURL(resolve(dist, 'embed.html')).href}#/bezier?views=curve`);
+  await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(4);
+});

@@ -118,6 +118,7 @@ test.describe('Lagrange lesson', () => {
 
   test('many points: the view stays finite and warns that the curve is ill-conditioned', async ({ page, errors }) => {
     void errors;
+    test.setTimeout(90_000); // 22 clicks, each re-deriving and re-typesetting the lesson
     await openLesson(page, 'lagrange');
     const add = page.getByRole('button', { name: 'Add a point' });
     for (let i = 0; i < 22; i++) await add.click();
