@@ -136,3 +136,25 @@ function parseDecimal(text: string): Rational | null {
     scale >= 0 ? Rational.of(digits * 10n ** BigInt(scale)) : Rational.of(digits, 10n ** BigInt(-scale));
   return sign === '-' ? magnitude.neg() : magnitude;
 }
+
+/**
+ * The simplest fraction within `relativeTolerance` of x (continued fractions, denominators up
+ * to `maxDenominator`), or null. Lets a typed 1/3, stored as a double, read back as 1/3.
+ */
+export function nearestSimpleFraction(x: number, maxDenominator = 1000, relativeTolerance = 1e-12): Rational | null {
+  if (!Number.isFinite(x)) return null;
+  const tol = relativeTolerance * Math.max(1, Math.abs(x));
+  let [h0, h1, k0, k1] = [0, 1, 1, 0];
+  let rest = x;
+  for (let i = 0; i < 40; i++) {
+    const a = Math.floor(rest);
+    [h0, h1] = [h1, a * h1 + h0];
+    [k0, k1] = [k1, a * k1 + k0];
+    if (k1 > maxDenominator) return null;
+    if (Math.abs(x - h1 / k1) <= tol) return Rational.of(BigInt(h1), BigInt(k1));
+    const frac = rest - a;
+    if (frac === 0) return null;
+    rest = 1 / frac;
+  }
+  return null;
+}

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { Rational, rescalePoly, evalPoly, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
+import { Rational, nearestSimpleFraction, rescalePoly, evalPoly, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
 
 fc.configureGlobal({ seed: 20261214, numRuns: 200 });
 
@@ -25,6 +25,16 @@ describe('rationals', () => {
       }),
     );
   });
+  it('a double that is a simple fraction reads back as that fraction', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: -5000, max: 5000 }), fc.integer({ min: 1, max: 1000 }), (n, d) => {
+        expect(nearestSimpleFraction(n / d)?.equals(Rational.of(BigInt(n), BigInt(d)))).toBe(true);
+      }),
+    );
+    expect(nearestSimpleFraction(Math.PI)).toBeNull();
+    expect(nearestSimpleFraction(0.1 + 0.2)?.toString()).toBe('3/10');
+  });
+
   it('round-trips through its string', () => {
     fc.assert(fc.property(q, (a) => rational(a.toString()).equals(a)));
   });

@@ -12,6 +12,7 @@ import {
   matVec,
   polyToTeX,
   polyToText,
+  nearestSimpleFraction,
   rational,
   type CubicKind,
   type EliminationStep,
@@ -20,6 +21,7 @@ import {
   cubicFamily,
 } from '../../core';
 import { AXIS_NAMES, formatExact } from '../format';
+import { plotReadings } from './readings';
 import type { BlendingModel, DerivationStep, SystemModel } from './types';
 
 const CONSTRAINT_LABELS = ['X(0)', 'X(1)', "X'(0)", "X'(1)"];
@@ -58,9 +60,46 @@ function lcm(a: bigint, b: bigint): bigint {
 
 const strings = (m: readonly (readonly Rational[])[]) => m.map((row) => row.map(String));
 
-/** A number as a student would type it, for exact arithmetic: snapped drag values stay short. */
+/**
+ * A number as a student would type it, for exact arithmetic: a simple fraction when the
+ * double is one (a typed 1/3), else the 12 significant digits the table shows.
+ */
 export function exactValue(x: number): Rational {
-  return rational(formatExact(x));
+  return nearestSimpleFraction(x) ?? rational(formatExact(x));
+}
+
+/** The parts of a family's system that no geometry changes, worked out once per family and tension (a drag re-derives every frame). */
+const systemParts = new Map<string, Omit<SystemModel, 'axes'>>();
+const familyKey = (kind: CubicKind, tension: RationalLike) => `${kind}:${rational(tension)}`;
+
+function invariantSystem(kind: CubicKind, tension: RationalLike): Omit<SystemModel, 'axes'> {
+  const key = familyKey(kind, tension);
+  const cached = systemParts.get(key);
+  if (cached) return cached;
+  const system = familySystem(kind, tension);
+  const family = cubicFamily(kind, tension);
+  const factor = commonFactor(system.basis);
+  const mapFactor = commonFactor(system.geometryMap);
+  const derivation: DerivationStep[] = system.derivation.steps.map((step) => ({
+    operation: describeOperation(step),
+    left: strings(step.left),
+    right: strings(step.right),
+  }));
+  const parts = {
+    family: family.name,
+    geometryLabels: family.geometry,
+    constraintLabels: CONSTRAINT_LABELS,
+    constraintMatrix: strings(system.constraintMatrix),
+    geometryMap: strings(system.geometryMap),
+    basis: strings(system.basis),
+    basisFactor: factor.toString(),
+    basisScaled: system.basis.map((row) => row.map((x) => x.div(factor).toString())),
+    geometryMapFactor: mapFactor.toString(),
+    geometryMapScaled: system.geometryMap.map((row) => row.map((x) => x.div(mapFactor).toString())),
+    derivation,
+  };
+  systemParts.set(key, parts);
+  return parts;
 }
 
 export function systemModel(
@@ -69,9 +108,6 @@ export function systemModel(
   tension: RationalLike = '1/2',
 ): SystemModel {
   const system = familySystem(kind, tension);
-  const family = cubicFamily(kind, tension);
-  const factor = commonFactor(system.basis);
-  const mapFactor = commonFactor(system.geometryMap);
   const dim = geometry[0]?.length ?? 1;
   const axes = Array.from({ length: dim }, (_, k) => {
     const g = geometry.map((p) => exactValue(p[k]!));
@@ -86,48 +122,41 @@ export function systemModel(
       polynomialText: polyToText(coefficients),
     };
   });
-  const derivation: DerivationStep[] = system.derivation.steps.map((step) => ({
-    operation: describeOperation(step),
-    left: strings(step.left),
-    right: strings(step.right),
-  }));
-  return {
-    family: family.name,
-    geometryLabels: family.geometry,
-    constraintLabels: CONSTRAINT_LABELS,
-    constraintMatrix: strings(system.constraintMatrix),
-    geometryMap: strings(system.geometryMap),
-    basis: strings(system.basis),
-    basisFactor: factor.toString(),
-    basisScaled: system.basis.map((row) => row.map((x) => x.div(factor).toString())),
-    geometryMapFactor: mapFactor.toString(),
-    geometryMapScaled: system.geometryMap.map((row) => row.map((x) => x.div(mapFactor).toString())),
-    derivation,
-    axes,
-  };
+  return { ...invariantSystem(kind, tension), axes };
 }
 
-/** Column j of M read as a polynomial in t: the blending function of geometry entry j. */
-export function blendingModel(kind: CubicKind, t: number, tension: RationalLike = '1/2', labels?: string[]): BlendingModel {
+/** Blending functions depend on the family alone: built once per family, tension and labels. */
+const blendingFunctions = new Map<string, BlendingModel['functions']>();
+
+function familyBlendingFunctions(kind: CubicKind, tension: RationalLike, labels?: string[]): BlendingModel['functions'] {
+  const key = `${familyKey(kind, tension)}:${labels?.join('|') ?? ''}`;
+  const cached = blendingFunctions.get(key);
+  if (cached) return cached;
   const system = familySystem(kind, tension);
-  const family = cubicFamily(kind, tension);
-  const functions = family.geometry.map((g, j) => {
+  const functions = cubicFamily(kind, tension).geometry.map((g, j) => {
     const column = system.basis.map((row) => row[j]!);
-    const coefficients = column.map((x) => x.toNumber());
     return {
       label: labels?.[j] ?? g,
       color: j,
-      coefficients,
+      coefficients: column.map((x) => x.toNumber()),
       tex: polyToTeX(column),
       text: polyToText(column),
     };
   });
+  blendingFunctions.set(key, functions);
+  return functions;
+}
+
+/** Column j of M read as a polynomial in t: the blending function of geometry entry j. */
+export function blendingModel(kind: CubicKind, t: number, tension: RationalLike = '1/2', labels?: string[]): BlendingModel {
+  const functions = familyBlendingFunctions(kind, tension, labels);
   return {
-    title: `${family.name} blending functions`,
+    title: `${cubicFamily(kind, tension).name} blending functions`,
     functions,
     range: [0, 1],
     t,
     weights: functions.map((f) => evalPoly(f.coefficients, t)),
+    readings: plotReadings([0, 1], (u) => functions.map((f) => evalPoly(f.coefficients, u))),
   };
 }
 
