@@ -8,6 +8,8 @@ import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
 import { isOwnUrlState, rememberUrlState } from './persist';
 import { decodeState, encodeState } from './share';
 import { mountLesson, toc, type MountedLesson } from './shell';
+import { EXERCISES_ROUTE } from './exercises/registry';
+import { mountExercises } from './exercises/ui';
 import { el } from './views/registry';
 
 const SPEAKER_NOTES = 'speaker-notes';
@@ -151,7 +153,9 @@ export function startApp(app: HTMLElement): void {
     }
     if (prev) tools.append(el('a', { className: 'btn', text: `← ${prev.title}`, attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }));
     if (next) tools.append(el('a', { className: 'btn', text: `${next.title} →`, attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }));
-    header.replaceChildren(brand, menu, tools);
+    const exercises = el('a', { className: 'btn', text: 'Exercises', attrs: { href: `#/${EXERCISES_ROUTE}`, 'data-role': 'exercises' } });
+    if (currentRoute().lesson === EXERCISES_ROUTE) exercises.setAttribute('aria-current', 'page');
+    header.replaceChildren(brand, menu, exercises, tools);
   };
 
   const route = () => {
@@ -173,6 +177,11 @@ export function startApp(app: HTMLElement): void {
     mounted = null;
     main.replaceChildren();
     renderHeader(lesson);
+    if (r.lesson === EXERCISES_ROUTE) {
+      setPresenting(false);
+      mountExercises(main, location.hash);
+      return;
+    }
     if (!lesson) {
       setPresenting(false);
       const asked = requestedLesson(location.hash);

@@ -29,7 +29,7 @@ export function standaloneSvg(source: SVGSVGElement): string {
   return new XMLSerializer().serializeToString(copy);
 }
 
-function download(name: string, blob: Blob): void {
+export function download(name: string, blob: Blob): void {
   const url = URL.createObjectURL(blob);
   const a = el('a', { attrs: { href: url, download: name } });
   document.body.append(a);

@@ -7,7 +7,8 @@ import type { LessonModel } from './model/types';
 import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
 import { Store } from './store';
-import { createView, el, keepOverflowReachable, type ViewContext, type ViewInstance } from './views/registry';
+import { exercisesFor, formatExerciseRoute } from './exercises/registry';
+import { createView, el, keepOverflowReachable, setHidden, setText, type ViewContext, type ViewInstance } from './views/registry';
 
 export interface MountedLesson {
   root: HTMLElement;
@@ -37,7 +38,7 @@ export function reportInvalid(where: HTMLElement, message: string | null): void 
 function controlNode(control: Control, store: Store<LessonState>, lesson: LessonDefinition, status: HTMLElement): HTMLElement {
   const node = controlElement(control, store, lesson, status);
   const shownWhen = control.shownWhen;
-  if (shownWhen) store.subscribe((s) => (node.hidden = !shownWhen(s)));
+  if (shownWhen) store.subscribe((s) => setHidden(node, !shownWhen(s)));
   return node;
 }
 
@@ -59,7 +60,7 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
         if (input.max !== max) input.max = max;
         const v = String(s.options[control.key]);
         if (input.value !== v) input.value = v;
-        out.textContent = v;
+        setText(out, v);
       });
       return label;
     }
@@ -136,6 +137,10 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   if (lesson.commonMistake) {
     idea.append(el('aside', { className: 'mistake' }, el('strong', { text: 'Common mistake: ' }), lesson.commonMistake));
   }
+  const practice = exercisesFor(lesson.id);
+  if (practice.length) {
+    idea.append(el('p', { className: 'practise', attrs: { 'data-role': 'practise' } }, ...practice.flatMap((e, i) => [i ? ' · ' : 'Practise: ', el('a', { text: e.title, attrs: { href: formatExerciseRoute(e.id, 0) } })])));
+  }
   head.append(title);
   const status = el('p', { className: 'lesson-status', attrs: { role: 'status', 'data-role': 'status' } });
   if (loaded.notice) status.textContent = loaded.notice;
@@ -195,7 +200,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     good = { state, model };
     for (const { panel, name, view } of views) {
       // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
-      panel.hidden = !hasPart(model, name);
+      setHidden(panel, !hasPart(model, name));
       if (!panel.hidden) view.update(model, state);
     }
     checkOverflow();

@@ -1,29 +1,258 @@
 import katex from 'katex';
+import { setText } from './views/registry';
 
 /**
- * KaTeX into an element, skipped when the TeX has not changed: during a drag most
- * formulas (constraint and basis matrices) stay the same, and re-typesetting them would
- * cost more than everything else in the frame.
+ * KaTeX into an element, cheaply enough to run on every frame of a drag.
+ *
+ * Unchanged TeX is skipped: most formulas (constraint and basis matrices) stay the same. TeX
+ * that changed only in its numbers (coefficients, geometry entries) is patched in place
+ * instead of typeset again, which would rebuild a thousand nodes and restyle, lay out and
+ * paint them all:
+ * - a number that keeps its form (whole, or a fraction, and its sign) gets new digits. KaTeX
+ *   lays digits out by text flow and gives every digit the same height, so this is the very
+ *   output a fresh typeset would give;
+ * - a matrix or aligned entry that changes form (3 ↔ −³⁄₂₀) is typeset alone and swapped in.
+ *   Its row keeps its height, which differs from a fresh typeset's by at most 0.005 em.
+ * Anything else (a term appears, a binary sign flips) is typeset afresh. The MathML that
+ * screen readers use is rebuilt once the numbers have been still for a moment and no pointer
+ * is down. Marking the values adds an mrow around signed numbers in the first MathML; it reads the same.
  */
-const rendered = new WeakMap<Element, string>();
+
+/** A number the patcher may change: "3", "-2.5", "\tfrac{61}{20}", "-\frac{1}{4}". */
+interface Value {
+  tex: string;
+  form: 'whole' | 'tfrac' | 'frac';
+  negative: boolean;
+  /** The digits as written: one number, or numerator and denominator. */
+  digits: string[];
+  /** An entry of a matrix or aligned block in text style: may be typeset alone when its form changes. */
+  entry: boolean;
+}
+
+interface Slot {
+  wrapper: HTMLElement;
+  /** The span of each of the value's numbers, or null if they could not be told apart. */
+  digits: HTMLElement[] | null;
+}
+
+interface Typeset {
+  tex: string;
+  display: boolean;
+  /** The TeX with every value replaced by `#`: equal shapes differ only in values. */
+  shape: string;
+  values: Value[];
+  /** Each value's output, or null where the output cannot be patched. */
+  slots: Slot[] | null;
+}
+
+const typeset = new WeakMap<Element, Typeset>();
+const staleMathML = new Set<HTMLElement>();
+let settleTimer = 0;
+/** How long the numbers must be still before the patched formulas' MathML is rebuilt. */
+const SETTLE_MS = 250;
+/** While a pointer is down the numbers keep changing (a drag): the MathML waits until it lifts. */
+let pointerDown = false;
+
+function scheduleSettle(): void {
+  if (settleTimer) clearTimeout(settleTimer);
+  settleTimer = window.setTimeout(settle, SETTLE_MS);
+}
+
+if (typeof window !== 'undefined') {
+  const lift = () => {
+    pointerDown = false;
+    if (staleMathML.size) scheduleSettle();
+  };
+  const listen = { capture: true, passive: true };
+  window.addEventListener('pointerdown', () => (pointerDown = true), listen);
+  for (const type of ['pointerup', 'pointercancel', 'blur']) window.addEventListener(type, lift, listen);
+}
+
+/** Commands whose first argument is a name or text, not maths: it belongs to the shape. */
+const NAME_ARGUMENT = new Set(['\\htmlClass', '\\htmlData', '\\htmlId', '\\htmlStyle', '\\begin', '\\end', '\\color', '\\textcolor', '\\text', '\\textbf', '\\textit', '\\textrm', '\\mathrm', '\\operatorname']);
+/** Commands whose arguments are set smaller (scripts), where an entry cannot be typeset alone. */
+const SMALLER_ARGUMENTS: Record<string, number> = { '\\frac': 2, '\\tfrac': 2, '\\dfrac': 2, '\\sqrt': 1, '\\binom': 2, '^': 1, '_': 1 };
+const COMMAND = /\\[A-Za-z]+|\\./y;
+const BRACED = /\{[^{}]*\}/y;
+const VALUE = /(-?)(?:\\(t?frac)\{(\d+)\}\{(\d+)\}|(\d+(?:\.\d+)?))/y;
+
+function matchAt(re: RegExp, text: string, at: number): RegExpExecArray | null {
+  re.lastIndex = at;
+  return re.exec(text);
+}
+
+/** Splits TeX into its shape and its values, marking each value with \htmlData so its output can be found. */
+function valuesOf(tex: string): { shape: string; values: Value[]; marked: string } {
+  let shape = '';
+  let marked = '';
+  const values: Value[] = [];
+  let environments = 0;
+  /** Open brace groups: true for the arguments of SMALLER_ARGUMENTS. */
+  const groups: boolean[] = [];
+  let smallerPending = 0;
+  /** A minus here is a sign (KaTeX sets it as unary): start, after =, &, \\, an environment's start, a coloured entry's start. */
+  let operandStart = true;
+  const keep = (text: string, startsOperand = false) => {
+    shape += text;
+    marked += text;
+    if (text.trim()) operandStart = startsOperand;
+  };
+  for (let i = 0; i < tex.length; ) {
+    const c = tex[i]!;
+    const value = c === '-' && !operandStart ? null : matchAt(VALUE, tex, i);
+    if (value && !(smallerPending > 0 && !value[2])) {
+      const [whole, sign, fraction, numerator, denominator, number] = value;
+      values.push({
+        tex: whole,
+        form: fraction ? (fraction as 'tfrac' | 'frac') : 'whole',
+        negative: sign === '-',
+        digits: fraction ? [numerator!, denominator!] : [number!],
+        entry: environments > 0 && !groups.includes(true) && smallerPending === 0,
+      });
+      shape += '#';
+      marked += `\\htmlData{n=${values.length - 1}}{${whole}}`;
+      operandStart = false;
+      i += whole.length;
+      continue;
+    }
+    if (c === '\\') {
+      const command = matchAt(COMMAND, tex, i)![0];
+      i += command.length;
+      const argument = NAME_ARGUMENT.has(command) ? matchAt(BRACED, tex, i) : null;
+      if (argument) i += argument[0].length;
+      if (command === '\\begin') environments++;
+      if (command === '\\end') environments--;
+      // \htmlClass{g0}{ opens a coloured entry: a minus right after it is a sign.
+      const coloured = (command === '\\htmlClass' || command === '\\htmlData') && tex[i] === '{';
+      keep(command + (argument?.[0] ?? ''), command === '\\\\' || command === '\\begin');
+      if (coloured) {
+        groups.push(false);
+        keep('{', true);
+        i++;
+      }
+      smallerPending = SMALLER_ARGUMENTS[command] ?? 0;
+      continue;
+    }
+    if (c === '{') {
+      groups.push(smallerPending > 0);
+      if (smallerPending > 0) smallerPending--;
+      keep(c);
+    } else if (c === '}') {
+      groups.pop();
+      keep(c);
+    } else if (c === '^' || c === '_') {
+      keep(c);
+      smallerPending = 1;
+    } else {
+      // A single-character argument (t^3) uses up one pending argument.
+      if (smallerPending > 0 && c.trim()) smallerPending--;
+      keep(c, c === '=' || c === '&');
+    }
+    i++;
+  }
+  return { shape, values, marked };
+}
+
+const OPTIONS = {
+  throwOnError: false,
+  // Only our own \htmlClass / \htmlData are trusted: they tie matrix columns to colours and mark values.
+  trust: (context: { command: string }) => context.command === '\\htmlClass' || context.command === '\\htmlData',
+  strict: 'ignore',
+} as const;
+
+/** The spans of a value's numbers inside its output, in the value's order (a fraction's denominator comes first in the DOM). */
+function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
+  const leaves = [...wrapper.querySelectorAll<HTMLElement>('span')].filter((s) => s.childElementCount === 0 && /^\d/.test(s.textContent ?? ''));
+  const found = value.digits.map((d) => leaves.filter((s) => s.textContent === d));
+  if (found.some((f) => f.length !== 1) || leaves.length !== value.digits.length || (value.digits.length === 2 && value.digits[0] === value.digits[1])) return null;
+  // A sign must have come out unary, as the value typeset alone would set it.
+  if (value.negative && !(wrapper.firstElementChild?.classList.contains('mord') && wrapper.firstElementChild.textContent === '−')) return null;
+  return found.map((f) => f[0]!);
+}
+
+function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
+  const { shape, values, marked } = valuesOf(tex);
+  katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'htmlAndMathml' });
+  const annotation = el.querySelector('annotation');
+  if (annotation) annotation.textContent = tex;
+  const wrappers = el.querySelectorAll<HTMLElement>('.katex-html [data-n]');
+  let slots: Slot[] | null = wrappers.length === values.length ? [] : null;
+  wrappers.forEach((wrapper) => {
+    const n = Number(wrapper.dataset.n);
+    if (slots && values[n]) slots[n] = { wrapper, digits: digitSpans(wrapper, values[n]) };
+    else slots = null;
+  });
+  typeset.set(el, { tex, display, shape, values, slots });
+  staleMathML.delete(el);
+}
+
+/** A matrix entry typeset alone: its nodes, to stand in the entry's place. */
+function entryNodes(value: Value): Element[] {
+  const scratch = document.createElement('span');
+  katex.render(value.tex, scratch, { ...OPTIONS, displayMode: false, output: 'html' });
+  return [...scratch.querySelectorAll('.katex-html > .katex-base > *, .katex-html > *:not(.katex-base)')].filter((n) => !n.classList.contains('katex-strut') && !n.classList.contains('katex-base'));
+}
+
+/** Patches `last` to show `values`; false (nothing changed) if some value cannot be patched. */
+function patch(last: Typeset, values: Value[]): boolean {
+  const slots = last.slots!;
+  const changes = values.map((value, n) => ({ value, old: last.values[n]!, slot: slots[n]! })).filter(({ value, old }) => value.tex !== old.tex);
+  const digitsOnly = ({ value, old, slot }: (typeof changes)[number]) => value.form === old.form && value.negative === old.negative && slot.digits !== null;
+  const alone = ({ value, old }: (typeof changes)[number]) => old.entry && value.form !== 'frac' && old.form !== 'frac';
+  if (!changes.every((c) => digitsOnly(c) || alone(c))) return false;
+  for (const change of changes) {
+    const { value, slot } = change;
+    if (digitsOnly(change)) {
+      value.digits.forEach((d, k) => setText(slot.digits![k]!, d));
+    } else {
+      slot.wrapper.replaceChildren(...entryNodes(value));
+      slot.digits = digitSpans(slot.wrapper, value);
+    }
+  }
+  return true;
+}
+
+/** Rebuilds the MathML of patched formulas: screen readers read it, and no one sees it. */
+function settle(): void {
+  settleTimer = 0;
+  if (pointerDown) return;
+  for (const el of staleMathML) {
+    const last = typeset.get(el);
+    const math = el.querySelector('.katex-mathml math');
+    if (!last || !math || !el.isConnected) continue;
+    const scratch = document.createElement('span');
+    katex.render(last.tex, scratch, { ...OPTIONS, displayMode: last.display, output: 'mathml' });
+    const fresh = scratch.querySelector('math');
+    if (fresh) math.replaceWith(fresh);
+  }
+  staleMathML.clear();
+}
 
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
-  if (rendered.get(el) === tex) return;
-  rendered.set(el, tex);
-  katex.render(tex, el, {
-    displayMode: display,
-    output: 'htmlAndMathml',
-    throwOnError: false,
-    // Only our own \htmlClass / \htmlData are trusted: they tie matrix columns to colours.
-    trust: (context) => context.command === '\\htmlClass' || context.command === '\\htmlData',
-    strict: 'ignore',
-  });
+  const last = typeset.get(el);
+  if (last?.tex === tex && last.display === display) return;
   el.dataset.tex = tex;
+  if (last?.slots && last.display === display) {
+    const next = valuesOf(tex);
+    if (next.shape === last.shape && patch(last, next.values)) {
+      last.tex = tex;
+      last.values = next.values;
+      staleMathML.add(el);
+      scheduleSettle();
+      return;
+    }
+  }
+  typesetAfresh(el, tex, display);
 }
 
 /** Wraps TeX so its colour and hover highlight follow geometry entry `index`. */
 export function geometryTeX(index: number, tex: string): string {
   return `\\htmlClass{g${index}}{${tex}}`;
+}
+
+/** A short TeX label (p_{i-1}, B_{0,3}, P'(0)) in words a screen reader says well: "p sub i-1". */
+export function texLabelText(tex: string): string {
+  return tex.replace(/_\{([^}]*)\}|_(\w)/g, (_, group: string | undefined, single: string | undefined) => ` sub ${group ?? single}`).replace(/[{}]/g, '');
 }
 
 /** `\begin{pmatrix} … \end{pmatrix}` from rows of TeX cells. */

@@ -1,20 +1,10 @@
 import type { Page } from '@playwright/test';
 import { SplineError, checkKnots, cubicCoefficientsExact } from '../../src/core';
-import { dragHandle, expect, openLesson, shownCoefficients, test } from './fixtures';
-
-/** The control points as the table shows them: rows of exact strings. */
-async function tablePoints(page: Page): Promise<string[][]> {
-  const cells = await page.locator('[data-view="curve"] .coords input').evaluateAll((inputs) =>
-    (inputs as HTMLInputElement[]).map((i) => ({ row: Number(i.dataset.row), axis: Number(i.dataset.axis), value: i.value })),
-  );
-  const rows: string[][] = [];
-  for (const c of cells) (rows[c.row] ??= [])[c.axis] = c.value;
-  return rows;
-}
+import { dragHandle, expect, openLesson, shownCoefficients, tableText, test } from './fixtures';
 
 /** What the core says segment i's coefficients are, from its geometry [p(i−1), p(i), p(i+1), p(i+2)] in the table. */
 async function coreCoefficients(page: Page, segment: number): Promise<Record<string, string[]>> {
-  const geometry = (await tablePoints(page)).slice(segment - 1, segment + 3);
+  const geometry = (await tableText(page)).slice(segment - 1, segment + 3);
   return Object.fromEntries(['x', 'y'].map((name, k) => [name, cubicCoefficientsExact('bspline', geometry.map((p) => p[k]!)).map(String)]));
 }
 
@@ -47,20 +37,20 @@ test.describe('B-spline lesson', () => {
     expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page, 4));
   });
 
-  test('dragging a point keeps every join C² and lights only the segments it reaches', async ({ page, errors }) => {
-    void errors;
-    await openLesson(page, 'bspline');
-    await expect(highlights(page)).toHaveCount(0);
-    // Segment i reads p(i−1) … p(i+2): p0 is read by segment 1 only, p3 by all four.
-    await dragHandle(page, 'p0', 40, -50);
-    await expect(highlights(page)).toHaveCount(1);
-    await dragHandle(page, 'p3', -60, 70);
-    await expect(highlights(page)).toHaveCount(4);
-    expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page, 2));
-    await expect(badges(page)).toHaveCount(3);
-    for (const badge of await badges(page).all()) await expect(badge).toHaveAttribute('data-on', 'true');
-    await expect(page.locator('[data-option="influence"]')).toHaveValue('3');
-  });
+  // Segment i reads p(i−1) … p(i+2), so point k reaches segments k−2 … k+1 (those that exist).
+  for (const [point, reached] of [['p0', 1], ['p3', 4]] as const) {
+    test(`dragging ${point} keeps every join C² and lights the ${reached} segment(s) it reaches`, async ({ page, errors }) => {
+      void errors;
+      await openLesson(page, 'bspline');
+      await expect(highlights(page)).toHaveCount(0);
+      await dragHandle(page, point, 40, -50);
+      await expect(highlights(page)).toHaveCount(reached);
+      await expect(page.locator('[data-option="influence"]')).toHaveValue(point.slice(1));
+      expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page, 2));
+      await expect(badges(page)).toHaveCount(3);
+      for (const badge of await badges(page).all()) await expect(badge).toHaveAttribute('data-on', 'true');
+    });
+  }
 
   test('the point selector and the keyboard show a point’s reach too', async ({ page, errors }) => {
     void errors;
@@ -105,7 +95,7 @@ test.describe('B-spline lesson', () => {
     void errors;
     await openLesson(page, 'bspline');
     await page.locator('[data-option="general"]').check();
-    const first = (await tablePoints(page))[0]!;
+    const first = (await tableText(page))[0]!;
     const atFirst = `P(t) = (${first.join(', ')})`;
     const slider = page.locator('[data-role="t-slider"]');
     const readout = page.locator('[data-role="t-readout"]');

@@ -17,6 +17,7 @@ import {
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { markerAt, segmentCoefficients, systemModel } from '../model/cubic';
+import { plotReadings } from '../model/readings';
 import { fitBounds } from '../model/scene';
 import type { Badge, BlendingModel, CurveShape, Handle, Overlay } from '../model/types';
 
@@ -35,17 +36,25 @@ function curvePoints(points: readonly number[][], count = SAMPLES): number[][] {
 }
 
 /** Bernstein blending functions B(i, n), exact, for any degree. */
+/** The exact polynomials depend on the degree alone: built once per degree, not on every drag frame. */
+const bernsteinFunctions = new Map<number, BlendingModel['functions']>();
+
 function bernsteinBlending(n: number, t: number): BlendingModel {
-  const functions = Array.from({ length: n + 1 }, (_, i) => {
-    const p = bernsteinPolynomial(n, i);
-    return { label: `B_{${i},${n}}`, color: i, coefficients: p.map((x) => x.toNumber()), tex: polyToTeX(p), text: polyToText(p) };
-  });
+  let functions = bernsteinFunctions.get(n);
+  if (!functions) {
+    functions = Array.from({ length: n + 1 }, (_, i) => {
+      const p = bernsteinPolynomial(n, i);
+      return { label: `B_{${i},${n}}`, color: i, coefficients: p.map((x) => x.toNumber()), tex: polyToTeX(p), text: polyToText(p) };
+    });
+    bernsteinFunctions.set(n, functions);
+  }
   return {
     title: `Bernstein polynomials of degree ${n}`,
     functions,
     range: [0, 1],
     t,
     weights: functions.map((_, i) => bernstein(n, i, t)),
+    readings: plotReadings([0, 1], (u) => functions.map((_, i) => bernstein(n, i, u))),
   };
 }
 

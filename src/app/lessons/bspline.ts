@@ -234,7 +234,6 @@ function deriveGeneral(state: LessonState): LessonModel {
   const n = pts.length;
   const p = degreeOf(state);
   const knots = knotsOf(state);
-  checkKnots(knots, p, n);
   const domain = knotDomain(knots, p);
   const [lo, hi] = domain;
   const t = Math.min(hi, Math.max(lo, state.t));

@@ -1,4 +1,4 @@
-import { continuityAtJoin, pointAt, rescalePoly, type JoinContinuity } from '../../core';
+import { continuityAtJoin, evalPoly, rescalePoly, type JoinContinuity } from '../../core';
 import { defineLesson, withPoint } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
 import { curveSamples, fitBounds } from '../model/scene';
@@ -61,23 +61,24 @@ const THROUGH_TOLERANCE = 1e-7;
 function distanceToCurve(pieces: readonly Piece[], p: readonly number[]): number {
   let best = Infinity;
   for (const { coefficients } of pieces) {
-    const distance = (t: number) => Math.hypot(...pointAt(coefficients, t).map((x, k) => x - p[k]!));
+    // Squared distances, without an array per evaluation: this runs for every point and piece on every frame of a drag.
+    const squared = (t: number) => coefficients.reduce((sum, axis, k) => sum + (evalPoly(axis, t) - p[k]!) ** 2, 0);
     let nearest = 0;
-    let nearestDistance = distance(0);
+    let nearestSquared = squared(0);
     for (let s = 1; s <= SAMPLES_PER_PIECE; s++) {
-      const d = distance(s / SAMPLES_PER_PIECE);
-      if (d < nearestDistance) [nearest, nearestDistance] = [s / SAMPLES_PER_PIECE, d];
+      const d = squared(s / SAMPLES_PER_PIECE);
+      if (d < nearestSquared) [nearest, nearestSquared] = [s / SAMPLES_PER_PIECE, d];
     }
     let [a, b] = [Math.max(0, nearest - 1 / SAMPLES_PER_PIECE), Math.min(1, nearest + 1 / SAMPLES_PER_PIECE)];
     for (let i = 0; i < 40; i++) {
       const m1 = a + (b - a) / 3;
       const m2 = b - (b - a) / 3;
-      if (distance(m1) < distance(m2)) b = m2;
+      if (squared(m1) < squared(m2)) b = m2;
       else a = m1;
     }
-    best = Math.min(best, nearestDistance, distance((a + b) / 2));
+    best = Math.min(best, nearestSquared, squared((a + b) / 2));
   }
-  return best;
+  return Math.sqrt(best);
 }
 
 const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';

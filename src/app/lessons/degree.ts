@@ -15,6 +15,7 @@ import {
 } from '../../core';
 import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
+import { plotReadings } from '../model/readings';
 import { curveSamples, fitBounds } from '../model/scene';
 import { windowedSegments } from '../model/spline';
 import type { CurveShape, Handle, PerAxisModel } from '../model/types';
@@ -173,6 +174,7 @@ export const degree = defineLesson({
       axes: values.map((_, k) => ({ name: AXIS_NAMES[k]!, color: k, polyline: params.map((u, s) => [u, samples[s]![k]!]) })),
       range: [0, last],
       t,
+      readings: plotReadings([0, last], at),
     };
     const polynomialOutside = farthestOutside(samples, points);
     const piecesOutside = farthestOutside(pieceSamples, points);

@@ -1,8 +1,10 @@
 /**
  * Shared pieces of curve scenes: a stable world window and per-axis plots.
  */
-import { sampleCubic } from '../../core';
+import { pointAt, sampleCubic } from '../../core';
 import { AXIS_NAMES } from '../format';
+import { plotReadings } from './readings';
+import { locate } from './spline';
 import type { PerAxisModel } from './types';
 
 /**
@@ -52,5 +54,9 @@ export function perAxisModel(
       return Array.from({ length: perSegment }, (_, i) => [flat[2 * i]!, flat[2 * i + 1]!]);
     }),
   }));
-  return { axes, range, t };
+  const readings = plotReadings(range, (u) => {
+    const at = locate((u - range[0]) / h, segments.length);
+    return pointAt(segments[at.index]!, at.t);
+  });
+  return { axes, range, t, readings };
 }

@@ -104,6 +104,13 @@ export interface BlendingFunction {
   text: string;
 }
 
+/** The plotted functions' values at one t, for a plot's text alternative. */
+export interface PlotReading {
+  t: number;
+  /** One value per plotted function, in plot order (functions, then sampled; or the axes). */
+  values: number[];
+}
+
 export interface BlendingModel {
   title: string;
   functions: BlendingFunction[];
@@ -115,12 +122,16 @@ export interface BlendingModel {
   marks?: number[];
   /** Extra sampled curves, e.g. N(i,p) of a general B-spline, as [t, value] polylines. */
   sampled?: { label: string; color: number; points: number[][] }[];
+  /** Values at a few t (see plotReadings), read out to those who cannot see the plot. */
+  readings?: PlotReading[];
 }
 
 export interface PerAxisModel {
   axes: { name: string; polyline: number[][]; color: number; marks?: number[][] }[];
   range: [number, number];
   t: number;
+  /** Each axis's value at a few t (see plotReadings), read out to those who cannot see the plot. */
+  readings?: PlotReading[];
 }
 
 export interface Badge {

@@ -3,7 +3,7 @@ import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { defineView, el, setAttr, setText, svg, type ViewContext } from './registry';
+import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 640;
 const H = 480;
@@ -85,6 +85,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const markerLayer = svg('g', { class: 'marker' });
   const handleLayer = svg('g', { class: 'handles' });
   plot.append(gridLayer, overlayLayer, shapeLayer, markerLayer, handleLayer);
+  trackScreenScale(plot, W);
   const caption = el('figcaption', { className: 'readouts', attrs: { 'aria-live': 'polite' } });
   const legend = el('ul', { className: 'shape-legend', attrs: { 'aria-label': 'Curves on the plot' } });
   legend.hidden = true;
@@ -107,6 +108,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   let dragging: { id: string; pointer: number; moved: boolean } | null = null;
   let selected: string | null = null;
   let handles: Handle[] = [];
+  /** Where the last arrow key asked a handle to go, until the next drawing shows it. */
+  let keyMoved: { id: string; position: number[] } | null = null;
   const handleNodes = new Map<string, SVGGElement>();
   const shapeNodes = new Map<string, SVGPathElement>();
   let lastGridKey = '';
@@ -131,7 +134,11 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     return toWorld(frame, pt.x, pt.y);
   };
 
+  // The click that ends a press on a handle lands on the plot (it holds the pointer capture):
+  // it must not count as the second click of the single-pointer move.
+  let pressEndedOnHandle = false;
   plot.addEventListener('pointerdown', (e) => {
+    pressEndedOnHandle = false;
     const target = (e.target as Element).closest<SVGGElement>('.handle');
     if (!target) return;
     e.preventDefault();
@@ -148,6 +155,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   });
   const endDrag = (e: PointerEvent) => {
     if (!dragging || e.pointerId !== dragging.pointer) return;
+    pressEndedOnHandle = e.type === 'pointerup';
     if (!dragging.moved) selectHandle(selected === dragging.id ? null : dragging.id);
     else selectHandle(null);
     dragging = null;
@@ -158,6 +166,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   plot.addEventListener('pointercancel', endDrag);
   // Single-pointer alternative to dragging: select a point, then click where it should go.
   plot.addEventListener('click', (e) => {
+    if (pressEndedOnHandle) {
+      pressEndedOnHandle = false;
+      return;
+    }
     if ((e.target as Element).closest('.handle') || !selected) return;
     const [x, y] = pointerWorld(e);
     move(selected, [snap(x, false), snap(y, false)]);
@@ -177,7 +189,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     const line = svg('line', { class: 'handle-stem' });
     const hit = svg('circle', { class: 'handle-hit', r: 16 });
     const dot = svg('circle', { class: 'handle-dot', r: h.kind === 'tangent' ? 6 : 8 });
-    const label = svg('text', { class: 'handle-label', dx: 12, dy: -12 });
+    // Offsets in em follow the label's size, which grows on a small plot.
+    const label = svg('text', { class: 'handle-label', dx: '0.8em', dy: '-0.8em' });
     g.append(line, hit, dot, label);
     g.addEventListener('keydown', (e) => {
       const dirs: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
@@ -187,10 +200,16 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       e.preventDefault();
       const cur = handles.find((x) => x.id === h.id);
       if (!cur) return;
+      // Keys faster than frames: step from where the last key put the point, not from the last drawing.
+      const from = keyMoved?.id === h.id ? keyMoved.position : cur.position;
       const step = e.shiftKey ? KEY_STEP_LARGE : KEY_STEP;
-      const px = cur.position[projection[0]]! + d[0] * step;
-      const py = cur.position[projection[1]]! + d[1] * step;
-      move(h.id, [Number(px.toFixed(6)), Number(py.toFixed(6))]);
+      const px = Number((from[projection[0]]! + d[0] * step).toFixed(6));
+      const py = Number((from[projection[1]]! + d[1] * step).toFixed(6));
+      const position = [...from];
+      position[projection[0]] = px;
+      position[projection[1]] = py;
+      keyMoved = { id: h.id, position };
+      move(h.id, [px, py]);
     });
     g.addEventListener('focus', () => ctx.highlight(h.color < 4 ? h.color : null));
     g.addEventListener('blur', () => ctx.highlight(null));
@@ -252,11 +271,11 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const d = shape.segments
         ? shape.segments.map((s) => segmentPath(frame, s, projection)).join('')
         : pathFromPoints((shape.polyline ?? []).map(project), false, shape.pairs);
-      path.setAttribute('d', d);
+      setAttr(path, 'd', d);
       if (shape.dots && shape.polyline) {
-        path.setAttribute('marker-mid', 'url(#dot)');
-        path.setAttribute('marker-start', 'url(#dot)');
-        path.setAttribute('marker-end', 'url(#dot)');
+        setAttr(path, 'marker-mid', 'url(#dot)');
+        setAttr(path, 'marker-start', 'url(#dot)');
+        setAttr(path, 'marker-end', 'url(#dot)');
       }
     }
     shapeNodes.forEach((node, id) => {
@@ -265,6 +284,13 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
         shapeNodes.delete(id);
       }
     });
+  }
+
+  /** One span per status line, kept across frames: a drag changes their text, not their number. */
+  function drawReadouts(lines: readonly string[]) {
+    while (caption.children.length < lines.length) caption.append(el('span'));
+    while (caption.children.length > lines.length) caption.lastElementChild!.remove();
+    lines.forEach((line, i) => setText(caption.children[i]!, line));
   }
 
   let legendKey = '';
@@ -284,35 +310,48 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     );
   }
 
+  /** The layer's i-th child as a `tag` element: kept across frames, replaced only if its kind changed. */
+  function childAt<K extends 'line' | 'path' | 'circle'>(layer: SVGGElement, i: number, tag: K): SVGElementTagNameMap[K] {
+    const node = layer.children[i];
+    if (node?.tagName === tag) return node as SVGElementTagNameMap[K];
+    const fresh = svg(tag);
+    if (node) node.replaceWith(fresh);
+    else layer.append(fresh);
+    return fresh;
+  }
+
   function drawOverlays(scene: CurveScene) {
-    // Overlays are few and change shape with options; rebuilding one path each is cheap.
-    const nodes = scene.overlays.map((o) => {
+    // The nodes stay and only their attributes change: new nodes every frame would cost style and layout.
+    scene.overlays.forEach((o, i) => {
       const pts = o.points.map(project);
       const cls = `overlay overlay-${o.kind}${o.color !== undefined ? ` g${o.color % 4}` : ''}`;
       if (o.kind === 'vector') {
         const [a, b] = pts as [[number, number], [number, number]];
-        return svg('line', { x1: a[0], y1: a[1], x2: b[0], y2: b[1], class: cls, 'marker-end': 'url(#arrow)' });
+        const line = childAt(overlayLayer, i, 'line');
+        setAttrs(line, { x1: a[0], y1: a[1], x2: b[0], y2: b[1], class: cls, 'marker-end': 'url(#arrow)' });
+      } else {
+        setAttrs(childAt(overlayLayer, i, 'path'), { d: pathFromPoints(pts, o.closed), class: cls });
       }
-      return svg('path', { d: pathFromPoints(pts, o.closed), class: cls });
     });
-    overlayLayer.replaceChildren(...nodes);
+    while (overlayLayer.children.length > scene.overlays.length) overlayLayer.lastElementChild!.remove();
   }
 
   function drawMarker(scene: CurveScene) {
-    markerLayer.replaceChildren();
-    if (!scene.marker) return;
+    if (!scene.marker) {
+      markerLayer.replaceChildren();
+      return;
+    }
     const [x, y] = project(scene.marker.point);
     // The velocity is drawn at a third of its length: a cubic's speed is about three times its
     // chord, and the full arrow would leave the plot.
     const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]! / 3));
-    markerLayer.append(
-      svg('line', { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' }),
-      svg('circle', { cx: x, cy: y, r: 7, class: 'marker-dot', 'data-role': 't-marker' }),
-    );
+    setAttrs(childAt(markerLayer, 0, 'line'), { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' });
+    setAttrs(childAt(markerLayer, 1, 'circle'), { cx: x, cy: y, r: 7, class: 'marker-dot', 'data-role': 't-marker' });
   }
 
   function drawHandles(scene: CurveScene) {
     handles = scene.handles;
+    keyMoved = null;
     const seen = new Set(handles.map((h) => h.id));
     handleNodes.forEach((node, id) => {
       if (!seen.has(id)) {
@@ -326,7 +365,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       setAttr(g, 'transform', `translate(${x.toFixed(2)} ${y.toFixed(2)})`);
       setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${selected === h.id ? ' selected' : ''}`);
       setAttr(g, 'aria-label', h.label);
+      // A slider's value is its x; the plot's x range bounds it (valuetext says both coordinates).
       setAttr(g, 'aria-valuenow', formatNumber(h.position[projection[0]]!));
+      setAttr(g, 'aria-valuemin', formatNumber(Math.min(frame.bounds[0], h.position[projection[0]]!)));
+      setAttr(g, 'aria-valuemax', formatNumber(Math.max(frame.bounds[1], h.position[projection[0]]!)));
       setAttr(g, 'aria-valuetext', describeHandle(h, projection));
       const [line, , , label] = g.children as unknown as [SVGLineElement, SVGCircleElement, SVGCircleElement, SVGTextElement];
       if (h.kind === 'tangent' && h.anchor) {
@@ -380,7 +422,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     state.points.forEach((p, row) =>
       p.forEach((v, k) => {
         const input = tableInputs.get(`${row}:${k}`);
-        if (input && document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = formatExact(v);
+        const shown = formatExact(v);
+        if (input && input.value !== shown && document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = shown;
       }),
     );
   }
@@ -407,17 +450,21 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   });
 
   let playing = 0;
-  const reduce = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
   function stopPlay() {
     if (playing) cancelAnimationFrame(playing);
     playing = 0;
     play.textContent = 'Play';
     play.setAttribute('aria-pressed', 'false');
+    tReadout.removeAttribute('aria-live');
   }
   play.addEventListener('click', () => {
     if (playing) return stopPlay();
     play.textContent = 'Pause';
     play.setAttribute('aria-pressed', 'true');
+    // An <output> is a live region: while t runs it would talk without pause.
+    tReadout.setAttribute('aria-live', 'off');
+    // Asked at each start, so a preference changed while the page is open counts.
+    const reduce = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
     let last = performance.now();
     const min = Number(tInput.min);
     const max = Number(tInput.max);
@@ -456,18 +503,19 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawMarker(scene);
       drawHandles(scene);
       drawTable(state);
-      setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}`);
-      caption.replaceChildren(...(scene.readouts ?? []).map((r) => el('span', { text: r })));
+      drawReadouts(scene.readouts ?? []);
       drawLegend(scene);
       const [tMin, tMax] = scene.tRange ?? [0, 1];
       setAttr(tInput, 'min', String(tMin));
       setAttr(tInput, 'max', String(tMax));
       // A t left over from another range (a lesson switching modes) is shown where the lesson clamps it.
       const t = Math.min(Math.max(state.t, tMin), tMax);
-      if (document.activeElement !== tInput || tInput.value !== String(t)) tInput.value = String(t);
+      if (tInput.value !== String(t)) tInput.value = String(t);
       setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(t)}`);
+      const markerText = scene.marker ? ` ${scene.marker.label} at t = ${formatNumber(t)}: ${formatPoint(scene.marker.point)}.` : '';
+      setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}.${markerText}`);
       setText(tReadout, scene.marker ? `t = ${formatNumber(t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(t, 2)}`);
-      tRow.hidden = !scene.marker;
+      setHidden(tRow, !scene.marker);
     },
   };
 }

@@ -4,7 +4,7 @@
  */
 import { fractionTeX, geometryTeX, matrixTeX, renderTeX, texLabelText } from '../tex';
 import type { LessonModel, SystemModel } from '../model/types';
-import { defineView, el, type ViewContext } from './registry';
+import { defineView, el, setAttr, type ViewContext } from './registry';
 
 const UNKNOWNS = ['a', 'b', 'c', 'd'];
 
@@ -214,7 +214,7 @@ function createCoefficients(root: HTMLElement) {
       system.axes.forEach((axis, k) => {
         axis.coefficients.forEach((v, i) => {
           const td = cells.get(`${axis.name}${i}`)!;
-          td.dataset.value = v;
+          setAttr(td, 'data-value', v);
           renderTeX(td, fractionTeX(v), false);
         });
         let b = polyBlocks[k];
@@ -226,8 +226,8 @@ function createCoefficients(root: HTMLElement) {
           polyBlocks.push(b);
           polys.append(b);
         }
-        b.dataset.axis = axis.name.toLowerCase();
-        b.setAttribute('aria-label', `${axis.name}(t) = ${axis.polynomialText}`);
+        setAttr(b, 'data-axis', axis.name.toLowerCase());
+        setAttr(b, 'aria-label', `${axis.name}(t) = ${axis.polynomialText}`);
         renderTeX(b, `${axis.name}(t) = ${axis.polynomialTeX}`);
       });
     },

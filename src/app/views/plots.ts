@@ -4,9 +4,9 @@
  */
 import { rescalePoly, sampleCubic } from '../../core';
 import { formatNumber } from '../format';
-import { renderTeX } from '../tex';
-import type { LessonModel } from '../model/types';
-import { defineView, el, setAttr, setText, svg, type ViewContext } from './registry';
+import { renderTeX, texLabelText } from '../tex';
+import type { LessonModel, PlotReading } from '../model/types';
+import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 480;
 const H = 260;
@@ -34,7 +34,17 @@ function createPlot(root: HTMLElement, label: string) {
   const dots = svg('g', { class: 'fn-dots' });
   plot.append(grid, lines, cursor, dots);
   root.append(plot);
+  trackScreenScale(plot, W);
   let gridKey = '';
+  const gridLines = svg('path', { class: 'grid-lines' });
+  const axisLines = svg('path', { class: 'axis-lines' });
+  const valueLabels = [0, 1].map((y) => {
+    const text = svg('text', { class: 'tick' });
+    text.textContent = String(y);
+    return text;
+  });
+  const rangeLabels = [0, 1].map(() => svg('text', { class: 'tick' }));
+  grid.append(gridLines, axisLines, ...valueLabels, ...rangeLabels);
   return {
     draw(series: Series[], range: [number, number], t: number, marks: number[] = []) {
       const values = series.flatMap((s) => s.points.map((p) => p[1]!)).filter(Number.isFinite);
@@ -49,30 +59,22 @@ function createPlot(root: HTMLElement, label: string) {
       const key = `${range}:${lo.toFixed(3)}:${hi.toFixed(3)}:${marks}`;
       if (key !== gridKey) {
         gridKey = key;
+        // The value range follows the curves during a drag: move the grid's nodes rather than rebuild them.
         const ticks = [range[0], (range[0] + range[1]) / 2, range[1], ...marks];
-        const labels = [0, 1].map((y) => {
-          const text = svg('text', { x: 4, y: sy(y) + 4, class: 'tick' });
-          text.textContent = String(y);
-          return text;
+        setAttr(gridLines, 'd', ticks.map((x) => `M${sx(x).toFixed(1)} ${PAD.top}V${H - PAD.bottom}`).join(''));
+        setAttr(axisLines, 'd', `M${PAD.left} ${sy(0).toFixed(1)}H${W - PAD.right}M${PAD.left} ${sy(1).toFixed(1)}H${W - PAD.right}`);
+        valueLabels.forEach((label, y) => setAttrs(label, { x: 4, y: sy(y) + 4 }));
+        rangeLabels.forEach((label, k) => {
+          setAttrs(label, { x: sx(range[k]!) - 4, y: H - 8 });
+          setText(label, formatNumber(range[k]!));
         });
-        const tLabels = [range[0], range[1]].map((x) => {
-          const text = svg('text', { x: sx(x) - 4, y: H - 8, class: 'tick' });
-          text.textContent = formatNumber(x);
-          return text;
-        });
-        grid.replaceChildren(
-          svg('path', { class: 'grid-lines', d: ticks.map((x) => `M${sx(x).toFixed(1)} ${PAD.top}V${H - PAD.bottom}`).join('') }),
-          svg('path', { class: 'axis-lines', d: `M${PAD.left} ${sy(0).toFixed(1)}H${W - PAD.right}M${PAD.left} ${sy(1).toFixed(1)}H${W - PAD.right}` }),
-          ...labels,
-          ...tLabels,
-        );
       }
       while (lines.children.length < series.length) lines.append(svg('path'));
       while (lines.children.length > series.length) lines.lastChild!.remove();
       series.forEach((s, i) => {
         const path = lines.children[i]!;
         setAttr(path, 'class', `fn-line g${s.color % 4}`);
-        path.setAttribute('d', s.points.map((p, j) => `${j ? 'L' : 'M'}${sx(p[0]!).toFixed(1)} ${sy(p[1]!).toFixed(1)}`).join(''));
+        setAttr(path, 'd', s.points.map((p, j) => `${j ? 'L' : 'M'}${sx(p[0]!).toFixed(1)} ${sy(p[1]!).toFixed(1)}`).join(''));
       });
       const x = sx(t);
       setAttr(cursor, 'x1', x.toFixed(1));
@@ -81,6 +83,35 @@ function createPlot(root: HTMLElement, label: string) {
     },
     dots,
     svg: plot,
+  };
+}
+
+/**
+ * The plot's text alternative: a table, hidden from sight, of each function's value at the t
+ * the model read it (both ends and the middle), headed by the functions' names.
+ */
+function createReadings(root: HTMLElement, caption: string) {
+  const table = el('table', { attrs: { 'data-role': 'plot-readings' } });
+  const wrap = el('div', { className: 'visually-hidden' }, table);
+  root.append(wrap);
+  let layout = '';
+  let cells: HTMLElement[] = [];
+  return (names: string[], readings: PlotReading[] = []) => {
+    const rows = readings.map((r) => [formatNumber(r.t), ...r.values.map((v) => formatNumber(v, 3))]);
+    // A drag changes the values every frame, rarely the table's layout: rebuild only for that.
+    const nextLayout = JSON.stringify([names, rows.map((r) => r.length)]);
+    if (nextLayout !== layout) {
+      layout = nextLayout;
+      wrap.hidden = rows.length === 0;
+      const body = rows.map((r) => el('tr', {}, el('th', { attrs: { scope: 'row' } }), ...r.slice(1).map(() => el('td'))));
+      table.replaceChildren(
+        el('caption', { text: caption }),
+        el('thead', {}, el('tr', {}, ...['t', ...names].map((n) => el('th', { text: n, attrs: { scope: 'col' } })))),
+        el('tbody', {}, ...body),
+      );
+      cells = body.flatMap((tr) => [...tr.children] as HTMLElement[]);
+    }
+    rows.flat().forEach((text, i) => setText(cells[i]!, text));
   };
 }
 
@@ -157,6 +188,8 @@ function createMarkHandles(plot: SVGSVGElement, ctx: ViewContext) {
         setAttr(knob, 'transform', `translate(${sx(t).toFixed(1)} ${H - PAD.bottom + 8})`);
         setAttr(knob, 'aria-label', `knot at t = ${formatNumber(t)}`);
         setAttr(knob, 'aria-valuenow', formatNumber(t));
+        setAttr(knob, 'aria-valuemin', formatNumber(range[0]));
+        setAttr(knob, 'aria-valuemax', formatNumber(range[1]));
       });
     },
   };
@@ -169,13 +202,22 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
   const sum = el('p', { className: 'weight-sum', attrs: { 'data-role': 'weight-sum' } });
   const alt = el('p', { className: 'visually-hidden' });
   root.append(list, sum, alt);
+  const readings = createReadings(root, 'Values of the blending functions');
   const items: { li: HTMLLIElement; tex: HTMLSpanElement; value: HTMLSpanElement }[] = [];
+  // A point drag moves t and the weights, not the blending functions: sample each only when it changes.
+  let sampledFor: { key: string; points: number[][] }[] = [];
+  const samplesOf = (coefficients: readonly number[], range: [number, number], i: number) => {
+    const key = `${coefficients}:${range}`;
+    if (sampledFor[i]?.key !== key) sampledFor[i] = { key, points: samplePolynomial(coefficients, range) };
+    return sampledFor[i]!.points;
+  };
   return {
     update(model: LessonModel) {
       const b = model.blending;
       if (!b) return;
+      sampledFor = sampledFor.slice(0, b.functions.length);
       const series: Series[] = [
-        ...b.functions.map((f) => ({ label: f.label, color: f.color, points: samplePolynomial(f.coefficients, b.range) })),
+        ...b.functions.map((f, i) => ({ label: f.label, color: f.color, points: samplesOf(f.coefficients, b.range, i) })),
         ...(b.sampled ?? []),
       ];
       const { sx, sy } = plot.draw(series, b.range, b.t, b.marks);
@@ -204,13 +246,16 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
         it.li.hidden = i >= labels.length;
         const l = labels[i];
         if (!l) return;
-        it.li.className = `g${l.color % 4}`;
+        setAttr(it.li, 'class', `g${l.color % 4}`);
         renderTeX(it.tex, l.tex ? `${l.label}(t) = ${l.tex}` : l.label, false);
         setText(it.value, ` = ${formatNumber(b.weights[i] ?? NaN, 3)}`);
       });
       const total = b.weights.reduce((s, w) => s + w, 0);
       setText(sum, `Sum of the weights at t = ${formatNumber(b.t, 2)}: ${formatNumber(total, 6)}`);
-      setText(alt, `${b.title}. ${b.functions.map((f) => `${f.label}(t) = ${f.text}`).join('; ')}.`);
+      const names = labels.map((l) => `${texLabelText(l.label)}(t)`);
+      setAttr(plot.svg, 'aria-label', `${b.title}: ${names.join(', ')} against t`);
+      setText(alt, [b.title, ...b.functions.map((f) => `${texLabelText(f.label)}(t) = ${f.text}`)].join('. ') + '.');
+      readings(names, b.readings);
     },
   };
 }
@@ -219,12 +264,21 @@ function createPerAxis(root: HTMLElement) {
   const plot = createPlot(root, 'Coordinates against t');
   const legend = el('ul', { className: 'weights' });
   root.append(legend);
+  const readings = createReadings(root, 'Values of the coordinates');
+  let legendKey = '';
   return {
     update(model: LessonModel) {
       const p = model.perAxis;
       if (!p) return;
       plot.draw(p.axes.map((a) => ({ label: a.name, color: a.color, points: a.polyline })), p.range, p.t);
-      legend.replaceChildren(...p.axes.map((a) => el('li', { className: `g${a.color % 4}`, text: `${a.name}(t)` })));
+      const names = p.axes.map((a) => `${a.name}(t)`);
+      const key = p.axes.map((a) => `${a.color}:${a.name}`).join('|');
+      if (key !== legendKey) {
+        legendKey = key;
+        legend.replaceChildren(...p.axes.map((a) => el('li', { className: `g${a.color % 4}`, text: `${a.name}(t)` })));
+      }
+      setAttr(plot.svg, 'aria-label', `${names.join(', ')} against t`);
+      readings(names, p.readings);
     },
   };
 }
@@ -235,23 +289,49 @@ function createNotes(root: HTMLElement) {
   const table = el('table', { className: 'facts' });
   const notes = el('ul', { className: 'notes' });
   root.append(badges, warning, table, notes);
+  // A drag changes the badges' details and sometimes a verdict; the list, table and notes are
+  // rebuilt only when their content changes, and each badge keeps its nodes.
+  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; detail: HTMLElement }[] = [];
+  let tableKey = '';
+  let notesKey = '';
   return {
     update(model: LessonModel) {
-      badges.replaceChildren(
-        ...(model.badges ?? []).map((b) =>
-          el('li', { className: `badge ${b.on ? 'on' : 'off'}`, attrs: { 'data-badge': b.label, 'data-on': String(b.on), title: b.detail } }, el('strong', { text: b.label }), ` ${b.on ? '✓ holds' : '✗ broken'} `, el('span', { className: 'badge-detail', text: b.detail })),
-        ),
-      );
+      const shown = model.badges ?? [];
+      while (badgeNodes.length < shown.length) {
+        const label = el('strong');
+        const verdict = document.createTextNode('');
+        const detail = el('span', { className: 'badge-detail' });
+        const li = el('li', {}, label, verdict, detail);
+        badges.append(li);
+        badgeNodes.push({ li, label, verdict, detail });
+      }
+      while (badgeNodes.length > shown.length) badgeNodes.pop()!.li.remove();
+      shown.forEach((b, i) => {
+        const { li, label, verdict, detail } = badgeNodes[i]!;
+        setAttr(li, 'class', `badge ${b.on ? 'on' : 'off'}`);
+        setAttr(li, 'data-badge', b.label);
+        setAttr(li, 'data-on', String(b.on));
+        setAttr(li, 'title', b.detail);
+        setText(label, b.label);
+        setText(verdict, ` ${b.on ? '✓ holds' : '✗ broken'} `);
+        setText(detail, b.detail);
+      });
       setText(warning, model.warning ?? '');
-      warning.hidden = !model.warning;
-      if (model.table) {
+      setHidden(warning, !model.warning);
+      const nextTable = model.table ? JSON.stringify(model.table) : '';
+      if (model.table && nextTable !== tableKey) {
         table.replaceChildren(
           el('thead', {}, el('tr', {}, ...model.table.head.map((h) => el('th', { text: h, attrs: { scope: 'col' } })))),
           el('tbody', {}, ...model.table.rows.map((r) => el('tr', {}, ...r.map((c, i) => (i === 0 ? el('th', { text: c, attrs: { scope: 'row' } }) : el('td', { text: c })))))),
         );
       }
-      table.hidden = !model.table;
-      notes.replaceChildren(...(model.notes ?? []).map((n) => el('li', { text: n })));
+      tableKey = nextTable;
+      setHidden(table, !model.table);
+      const nextNotes = JSON.stringify(model.notes ?? []);
+      if (nextNotes !== notesKey) {
+        notesKey = nextNotes;
+        notes.replaceChildren(...(model.notes ?? []).map((n) => el('li', { text: n })));
+      }
     },
   };
 }

@@ -60,9 +60,74 @@ export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<
 
 /** Sets textContent only when it changed (keeps layout work off the drag path). */
 export function setText(node: Node, text: string): void {
-  if (node.textContent !== text) node.textContent = text;
+  if (node.textContent === text) return;
+  const only = node.firstChild;
+  // Changing the one text node keeps its layout object; replacing it would build a new one.
+  if (only && only === node.lastChild && only.nodeType === Node.TEXT_NODE) (only as Text).data = text;
+  else node.textContent = text;
 }
 
 export function setAttr(node: Element, name: string, value: string): void {
   if (node.getAttribute(name) !== value) node.setAttribute(name, value);
+}
+
+/** Sets `hidden` only when it changes: writing the same value again still changes the attribute. */
+export function setHidden(node: HTMLElement, hidden: boolean): void {
+  if (node.hidden !== hidden) node.hidden = hidden;
+}
+
+/** setAttr for several attributes; numbers are written as `svg` writes them. */
+export function setAttrs(node: Element, attrs: Record<string, string | number>): void {
+  for (const [name, value] of Object.entries(attrs)) setAttr(node, name, String(value));
+}
+
+/**
+ * Keeps `--svg-px` on a plot: viewBox units per CSS pixel of its laid-out width (at least 1).
+ * Hit targets and labels scale with it, so a plot drawn small on a phone keeps 24 px targets.
+ */
+export function trackScreenScale(plot: SVGSVGElement, viewBoxWidth: number): void {
+  new ResizeObserver(([entry]) => {
+    const width = entry?.contentRect.width ?? 0;
+    if (width > 0) plot.style.setProperty('--svg-px', Math.max(1, viewBoxWidth / width).toFixed(3));
+  }).observe(plot);
+}
+
+const SCROLL_CONTAINERS = '.panel, .tex, .derivation li';
+const FOCUSABLE = 'a[href], button, input, select, textarea, [tabindex]:not([tabindex="-1"])';
+const scrolls = (overflow: string) => overflow === 'auto' || overflow === 'scroll';
+const OVERFLOW_CHECK_MS = 200;
+
+/**
+ * Gives a tab stop to every scroll container under `root` that overflows with nothing inside
+ * to focus (a wide matrix on a phone, a long slide), so the keyboard can scroll it. Returns a
+ * function to call after the content changed (it checks shortly after); layout changes check by themselves.
+ */
+export function keepOverflowReachable(root: HTMLElement): () => void {
+  const check = () => {
+    // Innermost first: a block that gets a tab stop is the focusable content of the panel around it.
+    for (const box of [...root.querySelectorAll<HTMLElement>(SCROLL_CONTAINERS)].reverse()) {
+      const style = getComputedStyle(box);
+      const overflows = (scrolls(style.overflowX) && box.scrollWidth > box.clientWidth) || (scrolls(style.overflowY) && box.scrollHeight > box.clientHeight);
+      // Controls hidden on a slide (display: none) cannot take focus: they do not count.
+      const focusable = [...box.querySelectorAll(FOCUSABLE)].some((node) => node.getClientRects().length > 0);
+      if (overflows && !focusable) {
+        box.tabIndex = 0;
+        box.dataset.scrollStop = '';
+      } else if ('scrollStop' in box.dataset) {
+        box.removeAttribute('tabindex');
+        delete box.dataset.scrollStop;
+      }
+    }
+  };
+  // Sizes read right after a change force a layout inside the frame, and a drag changes the
+  // content (and panel heights) every frame: check once it has been still for a moment instead.
+  let timer = 0;
+  const schedule = () => {
+    clearTimeout(timer);
+    timer = window.setTimeout(check, OVERFLOW_CHECK_MS);
+  };
+  // A slide change shows and hides panels without resizing the lesson: watch each panel too.
+  const observer = new ResizeObserver(schedule);
+  for (const box of [root, ...root.querySelectorAll<HTMLElement>('.panel')]) observer.observe(box);
+  return schedule;
 }

@@ -1,0 +1,50 @@
+/**
+ * Builders for the kinds of exercise part, so each exercise file states only its maths:
+ * the expected answer, the conditions that define it, the hints and the worked solution.
+ */
+import { polyToText, rational, type Rational, type RationalLike } from '../../core';
+import { gradeGrid, gradePolynomial, type GridSpec, type PolynomialSpec } from './grade';
+import type { GridPart, Label, PolynomialPart, Rich, SolutionLine } from './registry';
+
+interface PartText {
+  id: string;
+  title: string;
+  prompt: Rich;
+  hints: Rich[];
+  solution: SolutionLine[];
+}
+
+export function polynomialPart(text: PartText & { lhs: string; label: string }, spec: PolynomialSpec): PolynomialPart {
+  return {
+    kind: 'polynomial',
+    ...text,
+    answer: polyToText(spec.expected.map(rational)),
+    grade: (input) => gradePolynomial(input, spec),
+  };
+}
+
+export function gridPart(
+  text: PartText & { rows: Label[]; columns: Label[]; lhs?: string; brackets?: boolean },
+  spec: GridSpec,
+): GridPart {
+  return {
+    kind: 'grid',
+    brackets: true,
+    ...text,
+    answer: spec.expected.map((row) => row.map((x) => rational(x).toString())),
+    grade: (input) => gradeGrid(input, spec),
+  };
+}
+
+/** Labels from TeX that reads well as it is (`a`, `X(0)`), with a spoken form. */
+export function labels(items: readonly (readonly [tex: string, text: string])[]): Label[] {
+  return items.map(([tex, text]) => ({ tex, text }));
+}
+
+export const COEFFICIENT_COLUMNS = labels([['a', 'a'], ['b', 'b'], ['c', 'c'], ['d', 'd']]);
+export const XY_COLUMNS = labels([['x', 'x'], ['y', 'y']]);
+
+/** A column vector's single column. */
+export const VALUE_COLUMN = labels([['', 'value']]);
+
+export const asRationals = (values: readonly RationalLike[]): Rational[] => values.map(rational);

@@ -1,0 +1,310 @@
+// `npm run bench:ui`: how the production build feels in a browser. Builds the site, serves it
+// gzipped the way a static host does, and drives Debian's Chromium with Playwright: per lesson
+// (and the lone Bézier curve embed) the page's own main-thread work per pointer move while a
+// handle is dragged, dropped frames during that drag, the time until the lesson is interactive,
+// and the bytes and requests of the first load. Prints a table with PASS/FAIL against the
+// budgets and ratios to the "Primer on Bézier Curves" reference. A report, not a test: it exits
+// 0 unless something crashed, and `npm test` never runs it. Method: tests/bench/README.md.
+//
+// Env: DIST (build folder; default a temporary one, removed afterwards), PORT (default: any
+// free port), ROUNDS (measured drags per page, default 3), ONLY (comma-separated page names).
+import { chromium } from '@playwright/test';
+import { spawnSync } from 'node:child_process';
+import { createServer } from 'node:http';
+import { mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { cpus, loadavg, tmpdir } from 'node:os';
+import { dirname, extname, join, normalize, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = resolve(here, '../..');
+const ownDist = !process.env.DIST;
+const dist = resolve(process.env.DIST ?? mkdtempSync(join(tmpdir(), 'spline-lab-ui-bench-')));
+const rounds = Math.max(1, Number(process.env.ROUNDS ?? 3));
+const only = process.env.ONLY?.split(',').filter(Boolean);
+
+const MOVES = 200;
+const WARMUP_MOVES = 40;
+const LOADS = 3;
+const DROPPED_FRAME_MS = 20;
+
+/** The reference: the Primer's cubic Bézier sketch, measured the same way. */
+const PRIMER = { msPerMove: 0.45, kb: 284, requests: 42, loadMs: 1000 };
+const BUDGET = { lessonMsPerMove: 1.5, embedMsPerMove: 0.5, kb: 250, requests: 10, interactiveMs: 300 };
+/** The lessons where the curve, matrices, coefficients and blending plot all follow the drag. */
+const HEAVIEST = ['hermite', 'catmull-rom', 'bezier'];
+
+const LESSONS = ['drawing', 'representations', 'degree', 'lagrange', 'hermite', 'continuity', 'catmull-rom', 'bezier', 'bspline', 'compare'];
+const pages = [
+  ...LESSONS.map((id) => ({ name: id, lesson: id, path: `index.html#/${id}`, kind: 'lesson' })),
+  { name: 'embed bezier curve', lesson: 'bezier', path: 'embed.html#/bezier?views=curve', kind: 'embed' },
+].filter((p) => !only || only.includes(p.name) || only.includes(p.lesson));
+
+const chromiumArgs = [
+  '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+// ---- build: the project's own "build" script, each `vite build` pointed at our folder --------
+const buildScript = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8')).scripts.build;
+const built = spawnSync('sh', ['-c', buildScript.replace(/\bvite build\b/g, `vite build --logLevel warn --outDir '${dist}'`)], {
+  cwd: root,
+  stdio: 'inherit',
+  env: { ...process.env, PATH: `${join(root, 'node_modules', '.bin')}:${process.env.PATH}` },
+});
+if (built.status !== 0) throw new Error(`the build failed (${buildScript})`);
+
+// ---- a static host: gzip for text, as GitHub Pages or nginx with `gzip on` send it ----------
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
+  '.svg': 'image/svg+xml', '.json': 'application/json', '.png': 'image/png',
+  '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf',
+};
+const COMPRESSIBLE = new Set(['.html', '.js', '.css', '.svg', '.json', '.ttf']);
+const gzipCache = new Map();
+/** What the browser asked for since the last reset: [path, bytes of body sent]. */
+let served = [];
+const server = createServer((req, res) => {
+  const url = new URL(req.url ?? '/', 'http://x');
+  let rel = decodeURIComponent(url.pathname);
+  if (rel.endsWith('/')) rel += 'index.html';
+  if (rel === '/blank.html') {
+    res.writeHead(200, { 'content-type': TYPES['.html'], 'cache-control': 'no-store' });
+    res.end('<!doctype html><title>blank</title><body style="height:100vh;margin:0"></body>');
+    return;
+  }
+  const file = normalize(join(dist, rel));
+  if (!file.startsWith(dist) || !statSync(file, { throwIfNoEntry: false })?.isFile()) {
+    res.writeHead(404).end();
+    return;
+  }
+  const ext = extname(file);
+  let body = readFileSync(file);
+  const headers = { 'content-type': TYPES[ext] ?? 'application/octet-stream', 'cache-control': 'no-store' };
+  if (COMPRESSIBLE.has(ext) && /\bgzip\b/.test(String(req.headers['accept-encoding']))) {
+    if (!gzipCache.has(file)) gzipCache.set(file, gzipSync(body, { level: 9 }));
+    body = gzipCache.get(file);
+    headers['content-encoding'] = 'gzip';
+    headers.vary = 'accept-encoding';
+  }
+  headers['content-length'] = String(body.length);
+  served.push([rel, body.length]);
+  res.writeHead(200, headers).end(body);
+});
+await new Promise((ok) => server.listen(Number(process.env.PORT ?? 0), '127.0.0.1', ok));
+const base = `http://127.0.0.1:${server.address().port}/`;
+
+// ---- the browser -------------------------------------------------------------------------
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: chromiumArgs });
+
+/**
+ * Injected before any page script. "Interactive" is the first animation frame after the curve
+ * view's first handle exists. mountLesson renders every view synchronously in one task (the
+ * store's first flush), so by then the coefficients, matrices and plots hold their first content
+ * too; the bench checks that every shown panel has content at that moment.
+ */
+function watchInteractive() {
+  const check = () => {
+    const handle = document.querySelector('[data-view="curve"] .handle');
+    if (!handle) return false;
+    observer.disconnect();
+    const panels = [...document.querySelectorAll('[data-view]')].filter((p) => !p.hidden);
+    const empty = panels.filter((p) => p.childElementCount <= 1 || (p.textContent ?? '').trim().length === 0 && !p.querySelector('svg path[d]')).map((p) => p.dataset.view);
+    const tex = document.querySelectorAll('.katex').length;
+    requestAnimationFrame(() => {
+      window.__interactive = { ms: performance.now(), empty, tex };
+    });
+    return true;
+  };
+  const observer = new MutationObserver(check);
+  observer.observe(document, { childList: true, subtree: true });
+  document.fonts.ready.then(() => (window.__fontsMs = performance.now()));
+}
+
+/** The path of a realistic drag: two slow back-and-forth sweeps with a little vertical wobble. */
+function dragPath(x0, y0, moves) {
+  return Array.from({ length: moves }, (_, i) => {
+    const phase = (2 * Math.PI * (i + 1)) / (moves / 2);
+    return [x0 + 70 * Math.sin(phase), y0 + 25 * Math.sin(2 * phase) - 10 * (1 - Math.cos(phase))];
+  });
+}
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+async function measureLoad(page) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const tab = await context.newPage();
+  const errors = [];
+  tab.on('pageerror', (e) => errors.push(e.message));
+  tab.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await tab.addInitScript(watchInteractive);
+  served = [];
+  await tab.goto(base + page.path, { waitUntil: 'networkidle' });
+  await tab.waitForFunction(() => window.__interactive && window.__fontsMs !== undefined);
+  const info = await tab.evaluate(() => ({ ...window.__interactive, fontsMs: window.__fontsMs }));
+  const requests = served.length;
+  const bytes = served.reduce((s, [, b]) => s + b, 0);
+  const files = served.map(([f, b]) => `${f} ${(b / 1024).toFixed(1)}`);
+  return { context, tab, info, requests, bytes, files, errors };
+}
+
+/** Page work of `moves` awaited pointer moves along the path, from CDP's cumulative metrics. */
+async function measureDrag(tab, cdp, path) {
+  const metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+  await tab.evaluate(() => {
+    window.__frames = [];
+    const log = (now) => {
+      window.__frames.push(now);
+      window.__rafLogger = requestAnimationFrame(log);
+    };
+    window.__rafLogger = requestAnimationFrame(log);
+  });
+  const before = await metrics();
+  for (const [x, y] of path) await tab.mouse.move(x, y);
+  // Let the frame that renders the last move happen before reading the counters.
+  await tab.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  const after = await metrics();
+  const frames = await tab.evaluate(() => {
+    cancelAnimationFrame(window.__rafLogger);
+    return window.__frames;
+  });
+  const d = (name) => ((after[name] - before[name]) * 1000) / path.length;
+  const intervals = frames.slice(1).map((t, i) => t - frames[i]);
+  return {
+    script: d('ScriptDuration'),
+    style: d('RecalcStyleDuration'),
+    layout: d('LayoutDuration'),
+    task: d('TaskDuration'),
+    cpu: d('ThreadTime'),
+    work: d('ScriptDuration') + d('RecalcStyleDuration') + d('LayoutDuration'),
+    frames: frames.length,
+    dropped: intervals.filter((x) => x > DROPPED_FRAME_MS).length,
+    worstFrameMs: Math.max(0, ...intervals),
+  };
+}
+
+async function measureBlank() {
+  const tab = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await tab.goto(`${base}blank.html`);
+  const cdp = await tab.context().newCDPSession(tab);
+  await cdp.send('Performance.enable');
+  await tab.mouse.move(600, 400);
+  await tab.mouse.down();
+  const runs = [];
+  for (let r = 0; r < rounds; r++) runs.push(await measureDrag(tab, cdp, dragPath(600, 400, MOVES)));
+  await tab.mouse.up();
+  await tab.close();
+  return runs;
+}
+
+async function measurePage(page) {
+  const loads = [];
+  for (let i = 0; i < LOADS; i++) {
+    const load = await measureLoad(page);
+    loads.push(load);
+    if (i < LOADS - 1) await load.context.close();
+  }
+  const { context, tab, errors } = loads[loads.length - 1];
+  const cdp = await context.newCDPSession(tab);
+  await cdp.send('Performance.enable');
+  const dot = tab.locator('[data-view="curve"] .handle .handle-dot').first();
+  const id = await tab.locator('[data-view="curve"] .handle').first().getAttribute('data-id');
+  await dot.scrollIntoViewIfNeeded();
+  const box = await dot.boundingBox();
+  const x0 = box.x + box.width / 2;
+  const y0 = box.y + box.height / 2;
+  await tab.mouse.move(x0, y0);
+  await tab.mouse.down();
+  // A short warm-up drag, so the measured rounds see compiled code as a student's second move does.
+  for (const [x, y] of dragPath(x0, y0, WARMUP_MOVES)) await tab.mouse.move(x, y);
+  const runs = [];
+  for (let r = 0; r < rounds; r++) runs.push(await measureDrag(tab, cdp, dragPath(x0, y0, MOVES)));
+  await tab.mouse.up();
+  const moved = await tab.evaluate(() => document.querySelector('[data-view="curve"] .handle')?.getAttribute('aria-valuetext'));
+  await context.close();
+  return {
+    ...page,
+    handle: id,
+    moved,
+    runs,
+    work: median(runs.map((r) => r.work)),
+    script: median(runs.map((r) => r.script)),
+    style: median(runs.map((r) => r.style)),
+    layout: median(runs.map((r) => r.layout)),
+    task: median(runs.map((r) => r.task)),
+    cpu: median(runs.map((r) => r.cpu)),
+    dropped: Math.max(...runs.map((r) => r.dropped)),
+    worstFrameMs: Math.max(...runs.map((r) => r.worstFrameMs)),
+    frames: median(runs.map((r) => r.frames)),
+    interactiveMs: median(loads.map((l) => l.info.ms)),
+    fontsMs: median(loads.map((l) => l.info.fontsMs)),
+    empty: loads[0].info.empty,
+    kb: loads[0].bytes / 1024,
+    requests: loads[0].requests,
+    files: loads[0].files,
+    errors,
+  };
+}
+
+// ---- run and report ------------------------------------------------------------------------
+const pad = (s, n) => String(s).padEnd(n);
+const padL = (s, n) => String(s).padStart(n);
+const fmt = (x, d = 2) => x.toFixed(d);
+const verdict = (ok) => (ok ? 'PASS' : 'FAIL');
+
+try {
+  const version = browser.version();
+  console.log(`Spline Lab UI bench — Chromium ${version}, ${MOVES} awaited pointer moves × ${rounds} rounds per page (median), ${LOADS} cold loads (median)`);
+  console.log(`${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} at the start\n`);
+  const blank = await measureBlank();
+  const results = [];
+  for (const page of pages) {
+    process.stdout.write(`  ${page.name} …`);
+    const r = await measurePage(page);
+    results.push(r);
+    process.stdout.write(` ${fmt(r.work)} ms/move\n`);
+  }
+
+  const head = ['page', 'work ms/move', 'script', 'style', 'layout', 'task', 'cpu', 'work@cpu', 'frames', 'dropped', 'worst ms', 'interactive ms', 'fonts ms', 'KB gz', 'requests'];
+  const widths = [20, 12, 7, 6, 7, 6, 6, 9, 7, 8, 9, 15, 9, 7, 9];
+  // Wall-clock durations stretch when other programs hold the CPU; ThreadTime does not. Scaling
+  // the page's work by cpu/task estimates what it would be on an idle machine.
+  const atCpu = (r) => (r.task > 0 ? (r.work * r.cpu) / r.task : r.work);
+  const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
+  console.log(`\n${row(head)}`);
+  const empty = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(blank.map((b) => b[k]))]));
+  console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '']));
+  for (const r of results) {
+    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
+  }
+
+  console.log('\nBudgets');
+  const failures = [];
+  const check = (label, ok, detail) => {
+    console.log(`  ${verdict(ok)}  ${label}: ${detail}`);
+    if (!ok) failures.push(label);
+  };
+  for (const r of results) {
+    if (r.kind === 'embed') {
+      check(`${r.name} page work`, r.work <= BUDGET.embedMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.embedMsPerMove} (Primer ${PRIMER.msPerMove}: ratio ${fmt(r.work / PRIMER.msPerMove)}×)`);
+    } else {
+      const tag = HEAVIEST.includes(r.name) ? ' (heaviest)' : '';
+      check(`${r.name}${tag} page work`, r.work <= BUDGET.lessonMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.lessonMsPerMove} (ratio to Primer ${fmt(r.work / PRIMER.msPerMove)}×)`);
+    }
+    check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
+    check(`${r.name} first load`, r.kb <= BUDGET.kb && r.requests <= BUDGET.requests, `${fmt(r.kb, 1)} KB gzip in ${r.requests} requests ≤ ${BUDGET.kb} KB in ${BUDGET.requests} (Primer ${PRIMER.kb} KB / ${PRIMER.requests}: ratio ${fmt(r.kb / PRIMER.kb)}× bytes, ${fmt(r.requests / PRIMER.requests)}× requests)`);
+    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×)`);
+  }
+  const problems = results.filter((r) => r.errors.length || r.empty.length || !r.moved);
+  for (const r of problems) {
+    console.log(`  NOTE ${r.name}: ${[...r.errors.map((e) => `error: ${e}`), ...(r.empty.length ? [`panels empty when interactive: ${r.empty.join(', ')}`] : [])].join('; ')}`);
+  }
+  if (process.env.VERBOSE) for (const r of results) console.log(`\n${r.name} (dragged ${r.handle}, now ${r.moved}):\n  ${r.files.join('\n  ')}`);
+  console.log(`\nLoad average at the end: ${loadavg().map((x) => x.toFixed(1)).join(' ')} (other work on the machine inflates every figure).`);
+  console.log(`\nSUMMARY ${failures.length ? `${failures.length} budget(s) failed: ${failures.join('; ')}` : 'every budget passes'}`);
+} finally {
+  await browser.close();
+  server.close();
+  if (ownDist) rmSync(dist, { recursive: true, force: true });
+}
