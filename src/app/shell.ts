@@ -6,6 +6,7 @@ import { allLessons, checkPointCount, getLesson, type Control, type LessonDefini
 import type { LessonModel } from './model/types';
 import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
+import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
@@ -204,7 +205,11 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     catchUp(false);
   });
   for (const { panel } of views) visibility.observe(panel);
-  const stopListening = onPointerLift(() => catchUp(true));
+  const sizes = createSizeHold();
+  const stopListening = onPointerLift(() => {
+    sizes.release();
+    catchUp(true);
+  });
   const render = (state: LessonState) => {
     let model: LessonModel;
     try {
@@ -220,12 +225,14 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     }
     if (good && status.textContent?.startsWith('That change')) status.textContent = '';
     good = { state, model };
+    const dragging = isPointerDown();
+    if (dragging) sizes.hold(views.filter(({ panel, name }) => !panel.hidden && hasPart(model, name)).map(({ panel }) => panel));
     for (const entry of views) {
       const { panel, name, view } = entry;
       // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
       setHidden(panel, !hasPart(model, name));
       if (panel.hidden) continue;
-      if (isPointerDown() && offscreen.has(panel)) behind.add(entry);
+      if (dragging && offscreen.has(panel)) behind.add(entry);
       else view.update(model, state);
     }
     checkOverflow();
@@ -241,6 +248,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       store.dispose();
       visibility.disconnect();
       stopListening();
+      sizes.release();
     },
   };
 }

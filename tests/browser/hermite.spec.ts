@@ -85,6 +85,42 @@ test.describe('Hermite lesson', () => {
     expect(await shownCoefficients(page)).not.toEqual(during);
   });
 
+  test('while a point is dragged the panels hold their size, grow rather than clip, and size to their content after', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'hermite');
+    const boxes = () =>
+      page.locator('.views-grid > [data-view]').evaluateAll((panels) =>
+        panels.map((p) => ({ view: (p as HTMLElement).dataset.view, top: p.getBoundingClientRect().top + scrollY, height: p.getBoundingClientRect().height, held: p.classList.contains('held'), clipped: p.scrollHeight > p.clientHeight + 1, inline: (p as HTMLElement).style.height })),
+      );
+    const before = await boxes();
+    const dot = page.locator('[data-view="curve"] .handle[data-id="p1"] .handle-dot');
+    const box = (await dot.boundingBox())!;
+    const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    // Odd steps give fractions in the equations and matrices: content that can grow taller.
+    for (let i = 1; i <= 12; i++) {
+      await page.mouse.move(x + 7 * i, y - 5 * i);
+      const during = await boxes();
+      for (const [k, panel] of during.entries()) {
+        expect(panel.held, `${panel.view} held`).toBe(true);
+        // A panel above may grow to fit a taller fraction: nothing ever moves up or shrinks.
+        expect(panel.top, `${panel.view} does not move up`).toBeGreaterThanOrEqual(before[k]!.top - 0.5);
+        expect(panel.height, `${panel.view} does not shrink`).toBeGreaterThanOrEqual(before[k]!.height - 0.5);
+      }
+    }
+    // One frame after it grew, no held panel hides any of its content.
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    await page.mouse.move(x + 90, y - 61);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    expect((await boxes()).filter((p) => p.clipped).map((p) => p.view)).toEqual([]);
+    await page.mouse.up();
+    const after = await boxes();
+    expect(after.map((p) => [p.held, p.inline])).toEqual(after.map(() => [false, '']));
+    expect(after.filter((p) => p.clipped).map((p) => p.view)).toEqual([]);
+  });
+
   test('the keyboard moves a focused point (arrows, Shift for larger steps)', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'hermite');
