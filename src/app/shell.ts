@@ -8,6 +8,7 @@ import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from
 import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
+import { createWaiting, isBelowFold } from './waiting';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
 import { createView, el, keepOverflowReachable, setHidden, setText, type ViewContext, type ViewInstance } from './views/registry';
@@ -185,30 +186,17 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
 
   let good: { state: LessonState; model: LessonModel } | null = null;
   const checkOverflow = keepOverflowReachable(root);
-  // While a point is dragged, a view scrolled out of sight waits: laying out its maths would
-  // cost every frame and show nothing. It catches up when it comes into view, and all of them
-  // when the pointer lifts, before anyone can read them.
-  const offscreen = new Set<HTMLElement>();
-  const behind = new Set<(typeof views)[number]>();
-  const catchUp = (all: boolean) => {
-    for (const entry of behind) {
-      if (!all && offscreen.has(entry.panel)) continue;
-      behind.delete(entry);
+  const waitingViews = views.map((entry) => ({
+    ...entry,
+    refresh: () => {
       if (good && !entry.panel.hidden) entry.view.update(good.model, good.state);
-    }
-  };
-  const visibility = new IntersectionObserver((entries) => {
-    for (const e of entries) {
-      if (e.isIntersecting) offscreen.delete(e.target as HTMLElement);
-      else offscreen.add(e.target as HTMLElement);
-    }
-    catchUp(false);
-  });
-  for (const { panel } of views) visibility.observe(panel);
+    },
+  }));
+  const waiting = createWaiting(waitingViews);
   const sizes = createSizeHold();
   const stopListening = onPointerLift(() => {
     sizes.release();
-    catchUp(true);
+    waiting.catchUp(true);
   });
   const render = (state: LessonState) => {
     let model: LessonModel;
@@ -224,17 +212,22 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       return;
     }
     if (good && status.textContent?.startsWith('That change')) status.textContent = '';
+    // The first screen is typeset at once; what lies below it waits for the next tasks.
+    let belowFold = false;
+    const first = good === null;
     good = { state, model };
     const dragging = isPointerDown();
     if (dragging) sizes.hold(views.filter(({ panel, name }) => !panel.hidden && hasPart(model, name)).map(({ panel }) => panel));
-    for (const entry of views) {
-      const { panel, name, view } = entry;
+    for (const entry of waitingViews) {
+      const { panel, name } = entry;
       // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
       setHidden(panel, !hasPart(model, name));
       if (panel.hidden) continue;
-      if (dragging && offscreen.has(panel)) behind.add(entry);
-      else view.update(model, state);
+      if (first) belowFold ||= isBelowFold(panel);
+      if (first ? belowFold : dragging && waiting.isOffscreen(panel)) waiting.wait(entry);
+      else waiting.show(entry);
     }
+    waiting.drain();
     checkOverflow();
     if (options.persist !== false) saveState(lesson.id, state);
     options.onChange?.(state, model);
@@ -246,7 +239,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     store,
     dispose: () => {
       store.dispose();
-      visibility.disconnect();
+      waiting.dispose();
       stopListening();
       sizes.release();
     },

@@ -105,20 +105,35 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', arg
 
 /**
  * Injected before any page script. "Interactive" is the first animation frame after the curve
- * view's first handle exists. mountLesson renders every view synchronously in one task (the
- * store's first flush), so by then the coefficients, matrices and plots hold their first content
- * too; the bench checks that every shown panel has content at that moment.
+ * view's first handle exists. The shell typesets every view of the first screen in that same
+ * task (the store's first flush); the bench checks that every panel in the viewport has content
+ * at that moment. Panels below the first screen carry aria-busy and are typeset in the next
+ * tasks, one view each: "complete" is when the last one is, and "longest task" is the longest
+ * main-thread task between interactive and complete (a drag started then waits at most that).
  */
 function watchInteractive() {
+  const tasks = [];
+  new PerformanceObserver((list) => tasks.push(...list.getEntries())).observe({ type: 'longtask', buffered: true });
   const check = () => {
     const handle = document.querySelector('[data-view="curve"] .handle');
     if (!handle) return false;
     observer.disconnect();
-    const panels = [...document.querySelectorAll('[data-view]')].filter((p) => !p.hidden);
+    const inView = (p) => { const r = p.getBoundingClientRect(); return r.bottom > 0 && r.top < innerHeight; };
+    const panels = [...document.querySelectorAll('[data-view]')].filter((p) => !p.hidden && inView(p));
     const empty = panels.filter((p) => p.childElementCount <= 1 || (p.textContent ?? '').trim().length === 0 && !p.querySelector('svg path[d]')).map((p) => p.dataset.view);
-    const tex = document.querySelectorAll('.katex').length;
     requestAnimationFrame(() => {
-      window.__interactive = { ms: performance.now(), empty, tex };
+      const ms = performance.now();
+      window.__interactive = { ms, empty };
+      const done = () => {
+        if (document.querySelector('[data-view][aria-busy]')) return setTimeout(done, 5);
+        const completeMs = performance.now();
+        // Long tasks (≥ 50 ms) are reported after they end: give the observer a frame.
+        requestAnimationFrame(() => {
+          const during = tasks.filter((t) => t.startTime + t.duration > ms && t.startTime < completeMs);
+          window.__complete = { completeMs, longestTaskMs: Math.max(0, ...during.map((t) => t.duration)) };
+        });
+      };
+      done();
     });
     return true;
   };
@@ -146,8 +161,8 @@ async function measureLoad(page) {
   await tab.addInitScript(watchInteractive);
   served = [];
   await tab.goto(base + page.path, { waitUntil: 'networkidle' });
-  await tab.waitForFunction(() => window.__interactive && window.__fontsMs !== undefined);
-  const info = await tab.evaluate(() => ({ ...window.__interactive, fontsMs: window.__fontsMs }));
+  await tab.waitForFunction(() => window.__interactive && window.__complete && window.__fontsMs !== undefined);
+  const info = await tab.evaluate(() => ({ ...window.__interactive, ...window.__complete, fontsMs: window.__fontsMs }));
   const requests = served.length;
   const bytes = served.reduce((s, [, b]) => s + b, 0);
   const files = served.map(([f, b]) => `${f} ${(b / 1024).toFixed(1)}`);
@@ -244,6 +259,8 @@ async function measurePage(page) {
     frames: median(runs.map((r) => r.frames)),
     interactiveMs: median(loads.map((l) => l.info.ms)),
     fontsMs: median(loads.map((l) => l.info.fontsMs)),
+    completeMs: median(loads.map((l) => l.info.completeMs)),
+    longestTaskMs: median(loads.map((l) => l.info.longestTaskMs)),
     empty: loads[0].info.empty,
     kb: loads[0].bytes / 1024,
     requests: loads[0].requests,
@@ -277,7 +294,7 @@ try {
     process.stdout.write(` ${fmt(r.work)} ms/move\n`);
   }
 
-  const head = ['page', 'work ms/move', 'script', 'style', 'layout', 'task', 'cpu', 'work@cpu', 'frames', 'dropped', 'worst ms', 'interactive ms', 'fonts ms', 'KB gz', 'requests'];
+  const head = ['page', 'work ms/move', 'script', 'style', 'layout', 'task', 'cpu', 'work@cpu', 'frames', 'dropped', 'worst ms', 'interactive ms', 'complete ms', 'long task ms', 'fonts ms', 'KB gz', 'requests'];
   const widths = [20, 12, 7, 6, 7, 6, 6, 9, 7, 8, 9, 15, 9, 7, 9];
   // Wall-clock durations stretch when other programs hold the CPU; ThreadTime does not. Scaling
   // the page's work by cpu/task estimates what it would be on an idle machine.
@@ -285,9 +302,9 @@ try {
   const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
   console.log(`\n${row(head)}`);
   const empty = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(blank.map((b) => b[k]))]));
-  console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '']));
+  console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '']));
   for (const r of results) {
-    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
+    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
 
   const heavy = results.filter((r) => HEAVIEST.includes(r.name)).sort((a, b) => b.work - a.work)[0];
@@ -309,7 +326,7 @@ try {
     }
     check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
     check(`${r.name} first load`, r.kb <= BUDGET.kb && r.requests <= BUDGET.requests, `${fmt(r.kb, 1)} KB gzip in ${r.requests} requests ≤ ${BUDGET.kb} KB in ${BUDGET.requests} (Primer ${PRIMER.kb} KB / ${PRIMER.requests}: ratio ${fmt(r.kb / PRIMER.kb)}× bytes, ${fmt(r.requests / PRIMER.requests)}× requests)`);
-    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×)`);
+    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×); every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
   }
   const problems = results.filter((r) => r.errors.length || r.empty.length || !r.moved);
   for (const r of problems) {

@@ -21,6 +21,8 @@ export async function openLesson(page: Page, id: string): Promise<void> {
   await page.evaluate(() => localStorage.clear());
   await page.goto(`./#/${id}`);
   await expect(page.locator(`[data-lesson="${id}"]`)).toBeVisible();
+  // Panels below the first screen are typeset just after it (aria-busy until then).
+  await expect(page.locator('[data-view][aria-busy]')).toHaveCount(0);
 }
 
 /** The exact coefficient strings the coefficients view shows, per axis: { x: [a,b,c,d], … }. */

@@ -1,0 +1,82 @@
+/**
+ * Views that nobody can see yet wait, and catch up before anyone can read them:
+ * - on first render, views below the fold are typeset after the lesson is interactive, one
+ *   per task, so a drag that starts meanwhile is not held up;
+ * - while a point is dragged, views scrolled out of sight wait: laying out their maths every
+ *   frame would show nothing. They catch up when they come into view, and all of them when
+ *   the pointer lifts (or the page is printed).
+ * A waiting panel carries `aria-busy="true"`: its content is not current.
+ */
+import { isPointerDown } from './pointer';
+
+export interface WaitingView {
+  panel: HTMLElement;
+  /** Brings the view up to date with the last good state. */
+  refresh(): void;
+}
+
+export interface Waiting<V extends WaitingView> {
+  /** Whether the panel is out of sight (as the last intersection report said). */
+  isOffscreen(panel: HTMLElement): boolean;
+  wait(view: V): void;
+  /** Brings the view up to date now. */
+  show(view: V): void;
+  /** Brings up every waiting view in sight (all of them with `all`). */
+  catchUp(all: boolean): void;
+  /** Brings up the remaining views one per task, unless a pointer is down (the lift does it). */
+  drain(): void;
+  dispose(): void;
+}
+
+/** Whether a panel starts below the first screen (unconnected panels are not). */
+export function isBelowFold(panel: HTMLElement): boolean {
+  return panel.isConnected && panel.getBoundingClientRect().top >= window.innerHeight;
+}
+
+export function createWaiting<V extends WaitingView>(views: readonly V[]): Waiting<V> {
+  const offscreen = new Set<HTMLElement>();
+  const waiting = new Set<V>();
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const show = (view: V) => {
+    waiting.delete(view);
+    view.panel.removeAttribute('aria-busy');
+    view.refresh();
+  };
+  const catchUp = (all: boolean) => {
+    for (const view of [...waiting]) if (all || !offscreen.has(view.panel)) show(view);
+  };
+  const step = () => {
+    timer = undefined;
+    if (isPointerDown()) return;
+    const next = waiting.values().next();
+    if (!next.done) show(next.value);
+    if (waiting.size) timer = setTimeout(step, 0);
+  };
+  const visibility = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      if (e.isIntersecting) offscreen.delete(e.target as HTMLElement);
+      else offscreen.add(e.target as HTMLElement);
+    }
+    catchUp(false);
+  });
+  for (const { panel } of views) visibility.observe(panel);
+  const beforePrint = () => catchUp(true);
+  window.addEventListener('beforeprint', beforePrint);
+  return {
+    isOffscreen: (panel) => offscreen.has(panel),
+    wait(view) {
+      waiting.add(view);
+      view.panel.setAttribute('aria-busy', 'true');
+    },
+    show,
+    catchUp,
+    drain() {
+      if (waiting.size && timer === undefined) timer = setTimeout(step, 0);
+    },
+    dispose() {
+      visibility.disconnect();
+      window.removeEventListener('beforeprint', beforePrint);
+      clearTimeout(timer);
+    },
+  };
+}
