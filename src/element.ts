@@ -9,6 +9,10 @@ import './app/views';
 import './app/lessons';
 import { getLesson } from './app/lesson';
 import { mountLesson, type MountedLesson } from './app/shell';
+import { registerFirstFonts } from './app/fonts';
+import { beforeFirstFormula } from './app/tex';
+
+beforeFirstFormula(registerFirstFonts);
 
 const FONT_FACE = /@font-face\s*{[^}]*}/g;
 /** The app's :root rules (palette, fonts) apply to the element itself inside its shadow tree. */

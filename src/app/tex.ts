@@ -217,6 +217,12 @@ function settle(): void {
 
 const scheduleSettle = whenQuiet(SETTLE_MS, settle);
 
+let beforeFirst: (() => void) | null = null;
+/** Runs `prepare` once, just before the first formula is typeset (the entry points pass the fonts). */
+export function beforeFirstFormula(prepare: () => void): void {
+  beforeFirst = prepare;
+}
+
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   const last = typeset.get(el);
   if (last?.tex === tex && last.display === display) return;
@@ -230,6 +236,11 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
       scheduleSettle();
       return;
     }
+  }
+  if (beforeFirst) {
+    const prepare = beforeFirst;
+    beforeFirst = null;
+    prepare();
   }
   typesetAfresh(el, tex, display);
 }

@@ -23,3 +23,14 @@ test('the built site works from file:// (a course can hand it out as a folder)',
   await page.goto(`${pathToFileURL(resolve(dist, 'embed.html')).href}#/bezier?views=curve`);
   await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(4);
 });
+
+test('the fonts of the first formulas come with the script: no request for them, loaded before the first formula', async ({ page, errors }) => {
+  void errors;
+  const fonts: string[] = [];
+  page.on('request', (r) => r.url().includes('KaTeX_') && fonts.push(r.url().split('/').pop()!));
+  await page.goto('./#/hermite');
+  await expect(page.locator('[data-view="equations"] .katex').first()).toBeVisible();
+  const loaded = await page.evaluate(() => [...document.fonts].filter((f) => f.status === 'loaded').map((f) => `${f.family} ${f.style}`));
+  expect(loaded).toEqual(expect.arrayContaining(['KaTeX_Main normal', 'KaTeX_Math italic']));
+  expect(fonts.filter((f) => /KaTeX_(Main-Regular|Math-Italic)/.test(f))).toEqual([]);
+});

@@ -1,0 +1,30 @@
+/**
+ * The two KaTeX fonts nearly every formula uses, registered from bytes inside the bundle just
+ * before the first formula is typeset (the entry points pass this to beforeFirstFormula; it
+ * stays out of tex.ts, so code that imports the views outside a bundler needs no font file).
+ * Fetched through KaTeX's @font-face rules, they arrived only after the first formulas were
+ * styled, and Blink resolved fallback fonts meanwhile: that style pass took 73 ms instead of 7
+ * (hermite, traced). A face built from bytes is loaded at once and, added after the
+ * stylesheet's faces, is the one used. It works from file://, where a
+ * <link rel=preload crossorigin> fails, and needs no CSP allowance.
+ */
+import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?inline';
+import mathItalic from 'katex/dist/fonts/KaTeX_Math-Italic.woff2?inline';
+
+const FACES: [family: string, dataUrl: string, descriptors: FontFaceDescriptors][] = [
+  ['KaTeX_Main', mainRegular, { style: 'normal', weight: '400' }],
+  ['KaTeX_Math', mathItalic, { style: 'italic', weight: '400' }],
+];
+
+let registered = false;
+
+export function registerFirstFonts(): void {
+  if (registered || typeof FontFace === 'undefined' || typeof document === 'undefined' || !document.fonts) return;
+  registered = true;
+  for (const [family, dataUrl, descriptors] of FACES) {
+    const binary = atob(dataUrl.slice(dataUrl.indexOf(',') + 1));
+    const bytes = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+    document.fonts.add(new FontFace(family, bytes, { ...descriptors, display: 'block' }));
+  }
+}
