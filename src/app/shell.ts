@@ -212,8 +212,10 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       return;
     }
     if (good && status.textContent?.startsWith('That change')) status.textContent = '';
-    // The first screen is typeset at once; what lies below it waits for the next tasks.
+    // The first screen is typeset at once; what lies below it waits for the next tasks. The
+    // first view shown is on it: asking the layout about it would only lay out empty panels.
     let belowFold = false;
+    let firstShown = true;
     const first = good === null;
     good = { state, model };
     const dragging = isPointerDown();
@@ -223,7 +225,8 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
       setHidden(panel, !hasPart(model, name));
       if (panel.hidden) continue;
-      if (first) belowFold ||= isBelowFold(panel);
+      if (first && !firstShown) belowFold ||= isBelowFold(panel);
+      firstShown = false;
       if (first ? belowFold : dragging && waiting.isOffscreen(panel)) waiting.wait(entry);
       else waiting.show(entry);
     }
