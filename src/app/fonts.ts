@@ -1,5 +1,6 @@
 /**
- * The two KaTeX fonts nearly every formula uses, registered from bytes inside the bundle just
+ * The KaTeX fonts of the first screens (the main and math fonts of every formula, and the two
+ * sizes of Lagrange's tall parentheses), registered from bytes inside the bundle just
  * before the first formula is typeset (the entry points pass this to beforeFirstFormula; it
  * stays out of tex.ts, so code that imports the views outside a bundler needs no font file).
  * Fetched through KaTeX's @font-face rules, they arrived only after the first formulas were
@@ -10,10 +11,14 @@
  */
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?inline';
 import mathItalic from 'katex/dist/fonts/KaTeX_Math-Italic.woff2?inline';
+import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?inline';
+import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 
 const FACES: [family: string, dataUrl: string, descriptors: FontFaceDescriptors][] = [
   ['KaTeX_Main', mainRegular, { style: 'normal', weight: '400' }],
   ['KaTeX_Math', mathItalic, { style: 'italic', weight: '400' }],
+  ['KaTeX_Size1', size1, { style: 'normal', weight: '400' }],
+  ['KaTeX_Size2', size2, { style: 'normal', weight: '400' }],
 ];
 
 let registered = false;

@@ -65,6 +65,8 @@ export function createWaiting<V extends WaitingView>(views: readonly V[]): Waiti
   return {
     isOffscreen: (panel) => offscreen.has(panel),
     wait(view) {
+      // A drag asks every frame: the attribute is written once (a write is a mutation even unchanged).
+      if (waiting.has(view)) return;
       waiting.add(view);
       view.panel.setAttribute('aria-busy', 'true');
     },

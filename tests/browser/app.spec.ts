@@ -32,5 +32,9 @@ test('the fonts of the first formulas come with the script: no request for them,
   await expect(page.locator('[data-view="equations"] .katex').first()).toBeVisible();
   const loaded = await page.evaluate(() => [...document.fonts].filter((f) => f.status === 'loaded').map((f) => `${f.family} ${f.style}`));
   expect(loaded).toEqual(expect.arrayContaining(['KaTeX_Main normal', 'KaTeX_Math italic']));
-  expect(fonts.filter((f) => /KaTeX_(Main-Regular|Math-Italic)/.test(f))).toEqual([]);
+  // Lagrange's first screen has tall parentheses (the Size1 and Size2 fonts).
+  await page.goto('./#/lagrange');
+  await expect(page.locator('[data-view="equations"] .katex').first()).toBeVisible();
+  await expect(page.locator('[data-view][aria-busy]')).toHaveCount(0);
+  expect(fonts.filter((f) => /KaTeX_(Main-Regular|Math-Italic|Size1-Regular|Size2-Regular)/.test(f))).toEqual([]);
 });

@@ -85,6 +85,44 @@ test.describe('Hermite lesson', () => {
     expect(await shownCoefficients(page)).not.toEqual(during);
   });
 
+  test('the first screen is drawn at once, the panels below it just after (aria-busy until then)', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await page.goto('./');
+    await page.evaluate(() => localStorage.clear());
+    // What the page shows in its first frame with a draggable point, as a person would see it.
+    await page.addInitScript(() => {
+      const observer = new MutationObserver(() => {
+        if (!document.querySelector('[data-view="curve"] .handle')) return;
+        observer.disconnect();
+        requestAnimationFrame(() => {
+          (window as unknown as { firstFrame: unknown }).firstFrame = [...document.querySelectorAll<HTMLElement>('[data-view]')].map((p) => ({
+            view: p.dataset.view,
+            inView: p.getBoundingClientRect().top < innerHeight,
+            busy: p.getAttribute('aria-busy') === 'true',
+            katex: p.querySelectorAll('.katex').length,
+          }));
+        });
+      });
+      observer.observe(document, { childList: true, subtree: true });
+    });
+    // A new document (a hash change alone would reuse the page without the script above).
+    await page.goto('about:blank');
+    await page.goto('./#/hermite');
+    const first = await page.waitForFunction(() => (window as unknown as { firstFrame?: unknown }).firstFrame).then((h) => h.jsonValue() as Promise<{ view: string; inView: boolean; busy: boolean; katex: number }[]>);
+    const inView = first.filter((p) => p.inView);
+    const below = first.filter((p) => !p.inView);
+    // The premise at this size: the curve and the equations are in view, the matrices below.
+    expect(inView.map((p) => p.view)).toEqual(['curve', 'equations']);
+    // What is in view is there; what is below says it is not ready yet and has no maths yet.
+    expect(inView.map((p) => p.busy)).toEqual([false, false]);
+    expect(inView.find((p) => p.view === 'equations')!.katex).toBeGreaterThan(0);
+    expect(below.map((p) => [p.view, p.busy, p.katex])).toEqual(below.map((p) => [p.view, true, 0]));
+    await expect(page.locator('[data-view][aria-busy]')).toHaveCount(0);
+    await expect(page.locator('[data-view="basis-matrix"] .katex').first()).toBeVisible();
+    expect(await shownCoefficients(page)).toEqual({ x: ['3', '-5', '1', '3'], y: ['1', '-1', '0', '2'] });
+  });
+
   test('while a point is dragged the panels hold their size, grow rather than clip, and size to their content after', async ({ page, errors }) => {
     void errors;
     await page.setViewportSize({ width: 1280, height: 800 });
