@@ -73,7 +73,8 @@ export function createWaiting<V extends WaitingView>(views: readonly V[]): Waiti
     show,
     catchUp,
     drain() {
-      if (waiting.size && timer === undefined) timer = setTimeout(step, 0);
+      // During a drag the lift brings everything up: a timer per frame would only find the pointer down.
+      if (waiting.size && timer === undefined && !isPointerDown()) timer = setTimeout(step, 0);
     },
     dispose() {
       visibility.disconnect();
