@@ -8,7 +8,8 @@
  */
 import { ParseError, readNumber, type Rational } from '../../core';
 import { formatNumber, pointValueText } from '../format';
-import { frameFor as fitFrame, pathFromPoints, pressHandle, toScreen, toWorld, viewBoxPoint, type Frame } from '../views/frame';
+import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, type Frame } from '../views/frame';
+import { handlePointer } from '../views/handle-pointer';
 import { el, setAttr, setAttrs, setText, svg, trackScreenScale } from '../views/registry';
 import type { FigureHandle, FigureScene, GridFigure } from './registry';
 
@@ -46,8 +47,6 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
   let values: Rational[][] = spec.start.map((row) => [...row]);
   let scene: FigureScene = spec.scene(values);
   let frame = frameFor(scene.bounds);
-  let dragging: { id: string; pointer: number; moved: boolean } | null = null;
-  let selected: string | null = null;
 
   const captionId = `${id}-figure-help`;
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'jv-svg', role: 'group', 'aria-label': spec.label, 'aria-describedby': captionId, 'data-role': 'join-figure' });
@@ -218,7 +217,7 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
       svg('text', { class: 'handle-label' }),
     );
     g.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape') return select(null);
+      if (e.key === 'Escape') return pointer.select(null);
       const d = ARROWS[e.key];
       if (!d) return;
       e.preventDefault();
@@ -234,7 +233,7 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
       const g = handleNode(h);
       const [x, y] = toScreen(frame, h.position);
       setAttr(g, 'transform', `translate(${fixed(x)} ${fixed(y)})`);
-      g.classList.toggle('selected', selected === h.id);
+      g.classList.toggle('selected', pointer.selected() === h.id);
       const [xmin, xmax] = frame.bounds;
       const offset = h.anchor?.[0] ?? 0;
       setAttrs(g, {
@@ -255,7 +254,7 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
 
   function draw() {
     scene = spec.scene(values);
-    if (!dragging && scene.bounds.join(',') !== frame.bounds.join(',')) frame = frameFor(scene.bounds);
+    if (!pointer.isDragging() && scene.bounds.join(',') !== frame.bounds.join(',')) frame = frameFor(scene.bounds);
     drawGrid();
     drawCurves();
     drawMarks();
@@ -268,49 +267,21 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
     const pt = viewBoxPoint(plot, e);
     return pt ? toWorld(frame, Math.min(W, Math.max(0, pt[0])), Math.min(H, Math.max(0, pt[1]))) : [0, 0];
   };
-  function select(handle: string | null) {
-    selected = handle;
-    handleNodes.forEach((node, key) => node.classList.toggle('selected', key === handle));
-  }
-
-  let pressEndedOnHandle = false;
-  plot.addEventListener('pointerdown', (e) => {
-    pressEndedOnHandle = false;
-    const id = pressHandle(plot, e);
-    if (id === null) return;
-    dragging = { id, pointer: e.pointerId, moved: false };
-    figure.classList.add('dragging');
-  });
   // A touch that starts on a handle drags it; anywhere else it scrolls the page as usual.
   plot.addEventListener('touchstart', (e) => {
     if ((e.target as Element).closest('.handle')) e.preventDefault();
   }, { passive: false });
-  plot.addEventListener('pointermove', (e) => {
-    if (!dragging || e.pointerId !== dragging.pointer) return;
-    dragging.moved = true;
-    const next = spec.drag(values, dragging.id, pointerWorld(e));
-    if (next.some((row, i) => row.some((x, j) => !x.equals(values[i]![j]!)))) commit(next);
-  });
-  const endDrag = (e: PointerEvent) => {
-    if (!dragging || e.pointerId !== dragging.pointer) return;
-    pressEndedOnHandle = e.type === 'pointerup';
-    select(dragging.moved ? null : selected === dragging.id ? null : dragging.id);
-    dragging = null;
-    figure.classList.remove('dragging');
-    if (plot.hasPointerCapture(e.pointerId)) plot.releasePointerCapture(e.pointerId);
-    draw();
-  };
-  plot.addEventListener('pointerup', endDrag);
-  plot.addEventListener('pointercancel', endDrag);
-  plot.addEventListener('click', (e) => {
-    if (pressEndedOnHandle) {
-      pressEndedOnHandle = false;
-      return;
-    }
-    if ((e.target as Element).closest('.handle') || !selected) return;
-    commit(spec.drag(values, selected, pointerWorld(e)));
-    handleNodes.get(selected)?.focus();
-    select(null);
+  const pointer = handlePointer(plot, figure, {
+    drag: (handle, e) => {
+      const next = spec.drag(values, handle, pointerWorld(e));
+      if (next.some((row, i) => row.some((x, j) => !x.equals(values[i]![j]!)))) commit(next);
+    },
+    place: (handle, e) => {
+      commit(spec.drag(values, handle, pointerWorld(e)));
+      handleNodes.get(handle)?.focus();
+    },
+    selected: (handle) => handleNodes.forEach((node, key) => node.classList.toggle('selected', key === handle)),
+    ended: () => draw(),
   });
 
   const sync = () => {

@@ -3,7 +3,8 @@ import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { frameFor as fitFrame, pathFromPoints, pressHandle, toScreen, toWorld, viewBoxPoint, type Frame } from './frame';
+import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, type Frame } from './frame';
+import { handlePointer } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 640;
@@ -82,8 +83,6 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   let frame = frameFor([-1, 1, -1, 1]);
   let projection: [number, number] = [0, 1];
-  let dragging: { id: string; pointer: number; moved: boolean } | null = null;
-  let selected: string | null = null;
   let handles: Handle[] = [];
   /** Where the last arrow key asked a handle to go, until the next drawing shows it. */
   let keyMoved: { id: string; position: number[] } | null = null;
@@ -109,50 +108,20 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     return pt ? toWorld(frame, pt[0], pt[1]) : [0, 0];
   };
 
-  // The click that ends a press on a handle lands on the plot (it holds the pointer capture):
-  // it must not count as the second click of the single-pointer move.
-  let pressEndedOnHandle = false;
-  plot.addEventListener('pointerdown', (e) => {
-    pressEndedOnHandle = false;
-    const id = pressHandle(plot, e);
-    if (id === null) return;
-    dragging = { id, pointer: e.pointerId, moved: false };
-    root.classList.add('dragging');
+  const pointer = handlePointer(plot, root, {
+    drag: (id, e) => {
+      const [x, y] = pointerWorld(e);
+      move(id, [snap(x, e.altKey), snap(y, e.altKey)]);
+    },
+    place: (id, e) => {
+      const [x, y] = pointerWorld(e);
+      move(id, [snap(x, false), snap(y, false)]);
+    },
+    selected: (id) => {
+      handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
+      root.classList.toggle('has-selection', id !== null);
+    },
   });
-  plot.addEventListener('pointermove', (e) => {
-    if (!dragging || e.pointerId !== dragging.pointer) return;
-    dragging.moved = true;
-    const [x, y] = pointerWorld(e);
-    move(dragging.id, [snap(x, e.altKey), snap(y, e.altKey)]);
-  });
-  const endDrag = (e: PointerEvent) => {
-    if (!dragging || e.pointerId !== dragging.pointer) return;
-    pressEndedOnHandle = e.type === 'pointerup';
-    if (!dragging.moved) selectHandle(selected === dragging.id ? null : dragging.id);
-    else selectHandle(null);
-    dragging = null;
-    root.classList.remove('dragging');
-    if (plot.hasPointerCapture(e.pointerId)) plot.releasePointerCapture(e.pointerId);
-  };
-  plot.addEventListener('pointerup', endDrag);
-  plot.addEventListener('pointercancel', endDrag);
-  // Single-pointer alternative to dragging: select a point, then click where it should go.
-  plot.addEventListener('click', (e) => {
-    if (pressEndedOnHandle) {
-      pressEndedOnHandle = false;
-      return;
-    }
-    if ((e.target as Element).closest('.handle') || !selected) return;
-    const [x, y] = pointerWorld(e);
-    move(selected, [snap(x, false), snap(y, false)]);
-    selectHandle(null);
-  });
-
-  function selectHandle(id: string | null) {
-    selected = id;
-    handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
-    root.classList.toggle('has-selection', id !== null);
-  }
 
   function handleNode(h: Handle): SVGGElement {
     let g = handleNodes.get(h.id);
@@ -167,7 +136,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     g.addEventListener('keydown', (e) => {
       const dirs: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
       const d = dirs[e.key];
-      if (e.key === 'Escape') selectHandle(null);
+      if (e.key === 'Escape') pointer.select(null);
       if (!d) return;
       e.preventDefault();
       const cur = handles.find((x) => x.id === h.id);
@@ -350,12 +319,12 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     for (const h of handles) {
       const g = handleNode(h);
       // A drag moves one handle: the others are skipped without reading their attributes back.
-      const key = [h.position.join(), h.anchor?.join(), h.label, h.kind, h.color, selected === h.id, frame.bounds.join(), projection.join()].join('|');
+      const key = [h.position.join(), h.anchor?.join(), h.label, h.kind, h.color, pointer.selected() === h.id, frame.bounds.join(), projection.join()].join('|');
       if (handleKeys.get(g) === key) continue;
       handleKeys.set(g, key);
       const [x, y] = project(h.position);
       setAttr(g, 'transform', `translate(${x.toFixed(2)} ${y.toFixed(2)})`);
-      setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${selected === h.id ? ' selected' : ''}`);
+      setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${pointer.selected() === h.id ? ' selected' : ''}`);
       setAttr(g, 'aria-label', h.label);
       // A slider's value is its x; the plot's x range bounds it (valuetext says both coordinates).
       setAttr(g, 'aria-valuenow', formatNumber(h.position[projection[0]]!));
@@ -500,7 +469,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const scene = model.scene;
       if (!scene) return;
       projection = scene.projection ?? [0, 1];
-      if (!dragging) frame = frameFor(scene.bounds);
+      if (!pointer.isDragging()) frame = frameFor(scene.bounds);
       drawGrid();
       drawShapes(scene);
       drawOverlays(scene);

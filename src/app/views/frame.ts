@@ -39,13 +39,3 @@ export function viewBoxPoint(plot: SVGSVGElement, e: MouseEvent): [number, numbe
   const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
   return [pt.x, pt.y];
 }
-
-/** A press on one of the plot's handles starts its drag: the handle takes focus and the plot the pointer. Its id, or null. */
-export function pressHandle(plot: SVGSVGElement, e: PointerEvent): string | null {
-  const target = (e.target as Element).closest<SVGGElement>('.handle');
-  if (!target) return null;
-  e.preventDefault();
-  target.focus();
-  plot.setPointerCapture(e.pointerId);
-  return target.dataset.id!;
-}
