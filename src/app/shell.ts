@@ -212,24 +212,23 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       return;
     }
     if (good && status.textContent?.startsWith('That change')) status.textContent = '';
+    const first = good === null;
+    good = { state, model };
+    // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
+    const shown = waitingViews.filter(({ panel, name }) => {
+      setHidden(panel, !hasPart(model, name));
+      return !panel.hidden;
+    });
+    const dragging = isPointerDown();
+    if (dragging) sizes.hold(shown.map(({ panel }) => panel));
     // The first screen is typeset at once; what lies below it waits for the next tasks. The
     // first view shown is on it: asking the layout about it would only lay out empty panels.
     let belowFold = false;
-    let firstShown = true;
-    const first = good === null;
-    good = { state, model };
-    const dragging = isPointerDown();
-    if (dragging) sizes.hold(views.filter(({ panel, name }) => !panel.hidden && hasPart(model, name)).map(({ panel }) => panel));
-    for (const entry of waitingViews) {
-      const { panel, name } = entry;
-      // A view whose part of the model is absent (a Bézier above degree 3 has no 4×4 system) hides.
-      setHidden(panel, !hasPart(model, name));
-      if (panel.hidden) continue;
-      if (first && !firstShown) belowFold ||= isBelowFold(panel);
-      firstShown = false;
-      if (first ? belowFold : dragging && waiting.isOffscreen(panel)) waiting.wait(entry);
+    shown.forEach((entry, i) => {
+      if (first && i > 0) belowFold ||= isBelowFold(entry.panel);
+      if (first ? belowFold : dragging && waiting.isOffscreen(entry.panel)) waiting.wait(entry);
       else waiting.show(entry);
-    }
+    });
     waiting.drain();
     checkOverflow();
     if (options.persist !== false) saveState(lesson.id, state);
