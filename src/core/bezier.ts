@@ -42,9 +42,18 @@ export function deCasteljau(points: readonly Point[], t: number): number[][][] {
   return levels;
 }
 
+/** The curve point at t: de Casteljau's levels computed in place, one row at a time (curves are sampled per frame). */
 export function bezierPoint(points: readonly Point[], t: number): number[] {
-  const levels = deCasteljau(points, t);
-  return levels[levels.length - 1]![0]!;
+  checkPoints(points, 1);
+  requireFinite(t, 't');
+  const dim = points[0]!.length;
+  // A plain array: a small typed array costs more to make than this whole loop (measured, V8).
+  const row: number[] = [];
+  for (const p of points) for (let k = 0; k < dim; k++) row.push(p[k]!);
+  for (let size = points.length - 1; size > 0; size--) {
+    for (let j = 0; j < size * dim; j++) row[j] = row[j]! + (row[j + dim]! - row[j]!) * t;
+  }
+  return row.slice(0, dim);
 }
 
 /** The Bernstein form Σ B(i, n)(t)·pᵢ; equal to de Casteljau, used to check it. */

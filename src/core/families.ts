@@ -74,9 +74,16 @@ export function cubicFamily(kind: CubicKind, tension: RationalLike = '1/2'): Cub
 const systems = new Map<string, ConstraintSystem>();
 const floatBases = new Map<string, number[][]>();
 
+/** A tension's exact form, by the number or text it was given as (a slider gives the same few numbers). */
+const tensionKeys = new Map<number | string, string>();
+
 function systemKey(kind: CubicKind, tension: RationalLike | undefined): string {
-  // The default tension skips a BigInt parse: this key is computed on every drag frame.
-  return tension === undefined || tension === '1/2' ? `${kind}:1/2` : `${kind}:${rational(tension).toString()}`;
+  // This key is computed on every drag frame, for every segment: no BigInt parse once a tension has been seen.
+  if (tension === undefined) return `${kind}:1/2`;
+  if (typeof tension !== 'number' && typeof tension !== 'string') return `${kind}:${rational(tension).toString()}`;
+  let exact = tensionKeys.get(tension);
+  if (exact === undefined) tensionKeys.set(tension, (exact = rational(tension).toString()));
+  return `${kind}:${exact}`;
 }
 
 /** The solved system of a family; memoised because drag handlers ask for it every frame. */

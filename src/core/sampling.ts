@@ -39,6 +39,18 @@ export function sampleCubic(coefficients: AxisCoefficients, count: number, out?:
   return result;
 }
 
+/** Interleaved samples [x0, y0, x1, y1, …] as points [[x0, y0], …] of `dim` coordinates. */
+export function interleavedToPoints(flat: ArrayLike<number>, dim: number, count = Math.floor(flat.length / dim)): number[][] {
+  // Pushes in a loop: Array.from (of a subarray, or by length) per point costs ten times more (measured, V8).
+  const points: number[][] = [];
+  for (let i = 0; i < count; i++) {
+    const point: number[] = [];
+    for (let k = 0; k < dim; k++) point.push(flat[i * dim + k]!);
+    points.push(point);
+  }
+  return points;
+}
+
 /**
  * Samples a curve made of segments (each per-axis coefficients on t ∈ [0, 1]) with `count`
  * points spread uniformly over the whole parameter range, as a spline library's getPoints does.

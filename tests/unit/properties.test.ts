@@ -11,6 +11,7 @@ import {
   basisMatrixExact,
   bezierPoint,
   bezierPointBernstein,
+  deCasteljau,
   bsplineBasis,
   checkBasis,
   clampedKnots,
@@ -31,6 +32,7 @@ import {
   evalPolyExact,
   rational,
   sampleCubic,
+  interleavedToPoints,
   samplePiecewise,
   splitBezier,
   uniformKnots,
@@ -82,6 +84,18 @@ describe('constraint solver', () => {
             expect(value.toString()).toBe(i === j ? '1' : '0');
           });
         });
+      }),
+    );
+  });
+
+  it('a Catmull-Rom tension means the same whether given as a number, a decimal or a fraction', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 20 }), (k) => {
+        const exact = basisMatrixExact('catmull-rom', `${k}/20`);
+        expect(basisMatrixExact('catmull-rom', k / 20)).toEqual(exact);
+        expect(basisMatrixExact('catmull-rom', String(k / 20))).toEqual(exact);
+        const floats = cubicCoefficients('catmull-rom', [0, 0, 1, 1], k / 20);
+        exact.forEach((row, i) => expect(near(floats[i]!, rational(row[2]!).add(rational(row[3]!)).toNumber(), 1e-12)).toBe(true));
       }),
     );
   });
@@ -164,6 +178,15 @@ describe('Bézier', () => {
         const a = bezierPoint(pts, t);
         const b = bezierPointBernstein(pts, t);
         a.forEach((x, k) => expect(near(x, b[k]!, 1e-9)).toBe(true));
+      }),
+    );
+  });
+
+  it('the in-place curve point is the last level of the full construction', () => {
+    fc.assert(
+      fc.property(controls, t01, (pts, t) => {
+        const levels = deCasteljau(pts, t);
+        expect(bezierPoint(pts, t)).toEqual(levels[levels.length - 1]![0]);
       }),
     );
   });
@@ -335,6 +358,17 @@ describe('geometry', () => {
       fc.property(fc.array(fc.array(coord, { minLength: 4, maxLength: 4 }), { minLength: 2, maxLength: 3 }), fc.integer({ min: 2, max: 50 }), (coeffs, n) => {
         const out = sampleCubic(coeffs, n);
         for (let s = 0; s < n; s++) coeffs.forEach((p, k) => expect(near(out[s * coeffs.length + k]!, evalPoly(p, s / (n - 1)), 1e-9)).toBe(true));
+      }),
+    );
+  });
+
+  it('interleaved samples read back as the same points', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: 3 }), fc.array(coord, { maxLength: 30 }), (dim, values) => {
+        const points = interleavedToPoints(Float64Array.from(values), dim);
+        expect(points).toHaveLength(Math.floor(values.length / dim));
+        expect(points.every((p) => p.length === dim)).toBe(true);
+        expect(points.flat()).toEqual(values.slice(0, points.length * dim));
       }),
     );
   });

@@ -6,7 +6,7 @@
  * the two curves with the core's continuityAtJoin; "G⁰ confused with matching tangents",
  * "C¹ confused with G¹" and "G¹ with α < 0" are named.
  */
-import { Rational, continuityAtJoin, rational, sampleCubic } from '../../core';
+import { Rational, continuityAtJoin, interleavedToPoints, rational, sampleCubic } from '../../core';
 import { segmentCoefficients } from '../model/cubic';
 import { fitBounds } from '../model/scene';
 import { plain, readGrid, texNumber } from './grade';
@@ -231,8 +231,7 @@ function joinScene(g: ContinuityGiven, values: readonly (readonly Rational[])[],
   const tip = add(start, tangent);
   const second = [numbers(start), g.end[0]!, numbers(tangent), g.end[1]!];
   const samples = (geometry: readonly (readonly number[])[]) => {
-    const flat = sampleCubic(segmentCoefficients('hermite', geometry), CURVE_SAMPLES);
-    return Array.from({ length: CURVE_SAMPLES }, (_, i) => [flat[2 * i]!, flat[2 * i + 1]!]);
+    return interleavedToPoints(sampleCubic(segmentCoefficients('hermite', geometry), CURVE_SAMPLES), 2);
   };
   const curves = [
     { id: 'first', label: 'First segment', role: 'given' as const, points: samples(g.first) },

@@ -1,7 +1,7 @@
 /**
  * Shared pieces of curve scenes: a stable world window and per-axis plots.
  */
-import { pointAt, sampleCubic } from '../../core';
+import { interleavedToPoints, pointAt, sampleCubic } from '../../core';
 import { AXIS_NAMES } from '../format';
 import { plotReadings } from './readings';
 import { locate } from './spline';
@@ -27,11 +27,7 @@ export function fitBounds(points: readonly (readonly number[])[], projection: [n
 
 /** Samples of a segment list, to include the curve itself in the window. */
 export function curveSamples(segments: readonly (readonly (readonly number[])[])[], perSegment = 9): number[][] {
-  return segments.flatMap((seg) => {
-    const flat = sampleCubic(seg, perSegment);
-    const dim = seg.length;
-    return Array.from({ length: perSegment }, (_, i) => Array.from(flat.subarray(i * dim, i * dim + dim)));
-  });
+  return segments.flatMap((seg) => interleavedToPoints(sampleCubic(seg, perSegment), seg.length));
 }
 
 /**
@@ -49,10 +45,7 @@ export function perAxisModel(
   const axes = Array.from({ length: dim }, (_, k) => ({
     name: AXIS_NAMES[k]!,
     color: k,
-    polyline: segments.flatMap((seg, s) => {
-      const flat = sampleCubic([[h, range[0] + h * s], [...seg[k]!]], perSegment);
-      return Array.from({ length: perSegment }, (_, i) => [flat[2 * i]!, flat[2 * i + 1]!]);
-    }),
+    polyline: segments.flatMap((seg, s) => interleavedToPoints(sampleCubic([[h, range[0] + h * s], [...seg[k]!]], perSegment), 2)),
   }));
   const readings = plotReadings(range, (u) => {
     const at = locate((u - range[0]) / h, segments.length);

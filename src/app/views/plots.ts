@@ -2,7 +2,7 @@
  * Function plots against t: the blending (basis) functions with a cursor at the current t,
  * and x(t), y(t), z(t) per axis. Both draw polylines the core sampled or coefficients it solved.
  */
-import { rescalePoly, sampleCubic } from '../../core';
+import { interleavedToPoints, rescalePoly, sampleCubic } from '../../core';
 import { formatNumber } from '../format';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
@@ -20,10 +20,7 @@ interface Series {
 
 /** Samples a blending polynomial over [t0, t1] as [t, value] pairs, with the core's sampler. */
 function samplePolynomial(coefficients: readonly number[], [t0, t1]: [number, number], count = 97): number[][] {
-  const flat = sampleCubic([[t1 - t0, t0], rescalePoly(coefficients, t0, t1)], count);
-  const out: number[][] = [];
-  for (let i = 0; i < count; i++) out.push([flat[2 * i]!, flat[2 * i + 1]!]);
-  return out;
+  return interleavedToPoints(sampleCubic([[t1 - t0, t0], rescalePoly(coefficients, t0, t1)], count), 2);
 }
 
 function createPlot(root: HTMLElement, label: string) {
