@@ -61,6 +61,18 @@ test.describe('Hermite lesson', () => {
     expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page));
   });
 
+  test('after a drag, the point and the plot say where the point ended (their text waits for the lift)', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    await dragHandle(page, 'p1', 60, -40);
+    const [x, y] = await Promise.all(['x', 'y'].map((axis) => page.getByRole('textbox', { name: `P(1) ${axis}` }).inputValue()));
+    expect([x, y]).not.toEqual(['2', '2']);
+    const spoken = `P(1): x ${x}, y ${y}`;
+    await expect(page.locator('[data-view="curve"] .handle[data-id="p1"]')).toHaveAttribute('aria-valuetext', spoken);
+    await expect(page.locator('[data-view="curve"] .handle[data-id="p1"]')).toHaveAttribute('aria-valuenow', x);
+    await expect(page.locator('[data-view="curve"] svg.curve-svg > title')).toContainText(spoken);
+  });
+
   test('a panel out of sight during a drag catches up when scrolled into view, and every panel once the pointer lifts', async ({ page, errors }) => {
     void errors;
     await page.setViewportSize({ width: 1280, height: 800 });

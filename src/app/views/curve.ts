@@ -121,6 +121,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
       root.classList.toggle('has-selection', id !== null);
     },
+    ended: () => {
+      if (unspoken) describeScene(unspoken.scene, unspoken.t);
+    },
   });
 
   function handleNode(h: Handle): SVGGElement {
@@ -325,12 +328,6 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const [x, y] = project(h.position);
       setAttr(g, 'transform', `translate(${x.toFixed(2)} ${y.toFixed(2)})`);
       setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${pointer.selected() === h.id ? ' selected' : ''}`);
-      setAttr(g, 'aria-label', h.label);
-      // A slider's value is its x; the plot's x range bounds it (valuetext says both coordinates).
-      setAttr(g, 'aria-valuenow', formatNumber(h.position[projection[0]]!));
-      setAttr(g, 'aria-valuemin', formatNumber(Math.min(frame.bounds[0], h.position[projection[0]]!)));
-      setAttr(g, 'aria-valuemax', formatNumber(Math.max(frame.bounds[1], h.position[projection[0]]!)));
-      setAttr(g, 'aria-valuetext', describeHandle(h, projection));
       const [line, , , label] = g.children as unknown as [SVGLineElement, SVGCircleElement, SVGCircleElement, SVGTextElement];
       if (h.kind === 'tangent' && h.anchor) {
         const [axs, ays] = project(h.anchor);
@@ -341,6 +338,34 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       }
       setText(label, h.label);
     }
+  }
+
+  /**
+   * What a screen reader reads of the plot: its title and each handle's value. A pointer drag
+   * changes them every frame and no one hears them meanwhile (a live region would only chatter),
+   * so they are written when the drag ends; a key press writes them at once.
+   */
+  const spokenKeys = new WeakMap<SVGGElement, string>();
+  /** The scene a drag has drawn but not yet described, with its t. */
+  let unspoken: { scene: CurveScene; t: number } | null = null;
+  function describeScene(scene: CurveScene, t: number) {
+    unspoken = null;
+    for (const h of scene.handles) {
+      const g = handleNodes.get(h.id);
+      if (!g) continue;
+      const x = h.position[projection[0]]!;
+      const key = [h.position.join(), h.anchor?.join(), h.label, frame.bounds[0], frame.bounds[1], projection.join()].join('|');
+      if (spokenKeys.get(g) === key) continue;
+      spokenKeys.set(g, key);
+      setAttr(g, 'aria-label', h.label);
+      // A slider's value is its x; the plot's x range bounds it (valuetext says both coordinates).
+      setAttr(g, 'aria-valuenow', formatNumber(x));
+      setAttr(g, 'aria-valuemin', formatNumber(Math.min(frame.bounds[0], x)));
+      setAttr(g, 'aria-valuemax', formatNumber(Math.max(frame.bounds[1], x)));
+      setAttr(g, 'aria-valuetext', describeHandle(h, projection));
+    }
+    const markerText = scene.marker ? ` ${scene.marker.label} at t = ${formatNumber(t)}: ${formatPoint(scene.marker.point)}.` : '';
+    setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}.${markerText}`);
   }
 
   /** A table row takes the colour of the handle it edits (its row index if none). */
@@ -485,8 +510,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const t = Math.min(Math.max(state.t, tMin), tMax);
       if (tInput.value !== String(t)) tInput.value = String(t);
       setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(t)}`);
-      const markerText = scene.marker ? ` ${scene.marker.label} at t = ${formatNumber(t)}: ${formatPoint(scene.marker.point)}.` : '';
-      setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}.${markerText}`);
+      if (pointer.isDragging()) unspoken = { scene, t };
+      else describeScene(scene, t);
       setText(tReadout, scene.marker ? `t = ${formatNumber(t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(t, 2)}`);
       setHidden(tRow, !scene.marker);
     },
