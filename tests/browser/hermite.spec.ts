@@ -65,7 +65,8 @@ test.describe('Hermite lesson', () => {
     void errors;
     await openLesson(page, 'hermite');
     await dragHandle(page, 'p1', 60, -40);
-    const [x, y] = await Promise.all(['x', 'y'].map((axis) => page.getByRole('textbox', { name: `P(1) ${axis}` }).inputValue()));
+    const x = await page.getByRole('textbox', { name: 'P(1) x' }).inputValue();
+    const y = await page.getByRole('textbox', { name: 'P(1) y' }).inputValue();
     expect([x, y]).not.toEqual(['2', '2']);
     const spoken = `P(1): x ${x}, y ${y}`;
     await expect(page.locator('[data-view="curve"] .handle[data-id="p1"]')).toHaveAttribute('aria-valuetext', spoken);
