@@ -1,4 +1,4 @@
-import { continuityAtJoin, evalPoly, rescalePoly, type JoinContinuity } from '../../core';
+import { continuityAtJoin, rescalePoly, type JoinContinuity } from '../../core';
 import { defineLesson, withPoint } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
 import { curveSamples, fitBounds } from '../model/scene';
@@ -12,6 +12,8 @@ type Points = readonly (readonly number[])[];
 interface Piece {
   window: number[];
   coefficients: number[][];
+  /** Parameters where the piece is built to pass through one of its points. */
+  nodes: number[];
 }
 
 interface Family {
@@ -30,25 +32,29 @@ const FAMILIES: Family[] = [
   {
     id: 'lagrange', name: 'Lagrange', option: 'showLagrange', color: 3, legend: 'Lagrange: one polynomial of degree 6',
     // Drawn as one segment: the parameter rescaled from t ∈ [0, n − 1] to [0, 1].
-    pieces: (points) => [{ window: range(0, points.length), coefficients: polynomialThrough(points).map((c) => rescalePoly(c, 0, points.length - 1)) }],
+    pieces: (points) => [{
+      window: range(0, points.length),
+      coefficients: polynomialThrough(points).map((c) => rescalePoly(c, 0, points.length - 1)),
+      nodes: range(0, points.length).map((i) => i / (points.length - 1)),
+    }],
   },
   {
     id: 'catmull-rom', name: 'Catmull-Rom', option: 'showCatmullRom', color: 0, legend: 'Catmull-Rom cubics',
-    pieces: (points) => windowedSegments('catmull-rom', points).map(({ window, coefficients }) => ({ window, coefficients })),
+    pieces: (points) => windowedSegments('catmull-rom', points).map(({ window, coefficients }) => ({ window, coefficients, nodes: [0, 1] })),
   },
   {
     id: 'bezier', name: 'Bézier', option: 'showBezier', color: 1, legend: 'Bézier cubics P0–P3, P3–P6',
     // Fours of points that share their ends: P0…P3, P3…P6, …
     pieces: (points) => range(0, Math.floor((points.length - 1) / 3)).map((j) => {
       const window = range(3 * j, 4);
-      return { window, coefficients: segmentCoefficients('bezier', window.map((i) => points[i]!)) };
+      return { window, coefficients: segmentCoefficients('bezier', window.map((i) => points[i]!)), nodes: [0, 1] };
     }),
   },
   {
     id: 'bspline', name: 'B-spline', option: 'showBspline', color: 2, legend: 'uniform cubic B-spline',
     pieces: (points) => range(0, points.length - 3).map((j) => {
       const window = range(j, 4);
-      return { window, coefficients: segmentCoefficients('bspline', window.map((i) => points[i]!)) };
+      return { window, coefficients: segmentCoefficients('bspline', window.map((i) => points[i]!)), nodes: [] };
     }),
   },
 ];
@@ -57,28 +63,63 @@ const SAMPLES_PER_PIECE = 64;
 /** A curve "passes through" a point when it comes this close, relative to the size of the picture. */
 const THROUGH_TOLERANCE = 1e-7;
 
-/** Distance from p to the curve: the nearest of the samples on each piece, refined by ternary search around it. */
-function distanceToCurve(pieces: readonly Piece[], p: readonly number[]): number {
-  let best = Infinity;
-  for (const { coefficients } of pieces) {
-    // Squared distances, without an array per evaluation: this runs for every point and piece on every frame of a drag.
-    const squared = (t: number) => coefficients.reduce((sum, axis, k) => sum + (evalPoly(axis, t) - p[k]!) ** 2, 0);
-    let nearest = 0;
-    let nearestSquared = squared(0);
-    for (let s = 1; s <= SAMPLES_PER_PIECE; s++) {
-      const d = squared(s / SAMPLES_PER_PIECE);
-      if (d < nearestSquared) [nearest, nearestSquared] = [s / SAMPLES_PER_PIECE, d];
-    }
-    let [a, b] = [Math.max(0, nearest - 1 / SAMPLES_PER_PIECE), Math.min(1, nearest + 1 / SAMPLES_PER_PIECE)];
-    for (let i = 0; i < 40; i++) {
-      const m1 = a + (b - a) / 3;
-      const m2 = b - (b - a) / 3;
-      if (squared(m1) < squared(m2)) b = m2;
-      else a = m1;
-    }
-    best = Math.min(best, nearestSquared, squared((a + b) / 2));
+/** |c(t) − p|² for a piece's per-axis polynomials, by Horner's rule without an array per call. */
+function squaredDistance(coefficients: readonly (readonly number[])[], p: readonly number[], t: number): number {
+  let sum = 0;
+  for (let k = 0; k < coefficients.length; k++) {
+    const axis = coefficients[k]!;
+    let value = 0;
+    for (const c of axis) value = value * t + c;
+    sum += (value - p[k]!) ** 2;
   }
-  return Math.sqrt(best);
+  return sum;
+}
+
+/** A bound on the piece's speed |c′(t)| over t ∈ [0, 1]: per axis, the sum of |coefficients| of x′(t). */
+function speedBound(coefficients: readonly (readonly number[])[]): number {
+  let sum = 0;
+  for (const axis of coefficients) {
+    const degree = axis.length - 1;
+    let axisBound = 0;
+    axis.forEach((c, i) => (axisBound += Math.abs(c) * (degree - i)));
+    sum += axisBound ** 2;
+  }
+  return Math.sqrt(sum);
+}
+
+/** Ternary search for the nearest t in [a, b] (the squared distance is taken as unimodal on so short a span). */
+function nearestOn(coefficients: readonly (readonly number[])[], p: readonly number[], a: number, b: number): number {
+  for (let i = 0; i < 40; i++) {
+    const m1 = a + (b - a) / 3;
+    const m2 = b - (b - a) / 3;
+    if (squaredDistance(coefficients, p, m1) < squaredDistance(coefficients, p, m2)) b = m2;
+    else a = m1;
+  }
+  return squaredDistance(coefficients, p, (a + b) / 2);
+}
+
+/**
+ * Whether the curve as drawn comes within `tolerance` of p. First the parameters where a piece
+ * is built to pass (its nodes); then, for a pass anywhere else, every span between samples
+ * that could hold one: on a span of width h, with speed at most L, the curve is at least
+ * (d₀ + d₁)/2 − L·h/2 from p, where d₀, d₁ are the distances at its ends. Only the spans
+ * that bound does not rule out are refined. This runs for every point and piece on every frame of a drag.
+ */
+function comesWithin(pieces: readonly Piece[], p: readonly number[], tolerance: number): boolean {
+  const within = (coefficients: Piece['coefficients'], t: number) => squaredDistance(coefficients, p, t) <= tolerance ** 2;
+  if (pieces.some(({ coefficients, nodes }) => nodes.some((t) => within(coefficients, t)))) return true;
+  const h = 1 / SAMPLES_PER_PIECE;
+  for (const { coefficients } of pieces) {
+    const reach = (speedBound(coefficients) * h) / 2;
+    let before = Math.sqrt(squaredDistance(coefficients, p, 0));
+    for (let s = 1; s <= SAMPLES_PER_PIECE; s++) {
+      const after = Math.sqrt(squaredDistance(coefficients, p, s * h));
+      if (after <= tolerance) return true;
+      if ((before + after) / 2 - reach <= tolerance && nearestOn(coefficients, p, (s - 1) * h, s * h) <= tolerance ** 2) return true;
+      before = after;
+    }
+  }
+  return false;
 }
 
 const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
@@ -97,7 +138,7 @@ interface Measured {
 
 function measure(family: Family, points: Points, tolerance: number): Measured {
   const pieces = family.pieces(points);
-  const through = range(0, points.length).filter((i) => distanceToCurve(pieces, points[i]!) <= tolerance);
+  const through = range(0, points.length).filter((i) => comesWithin(pieces, points[i]!, tolerance));
   const joins = pieces.slice(1).map((b, j) => continuityAtJoin(pieces[j]!.coefficients, b.coefficients));
   return {
     family, pieces, through, joins,
