@@ -1,5 +1,4 @@
 import { requireFiniteAll } from './errors';
-import { derivativeFloat, evalPoly } from './polynomial';
 
 /** Per-axis coefficient vectors [a, b, c, d] (any degree, highest first) of one segment. */
 export type Segment = readonly (readonly number[])[];
@@ -17,14 +16,24 @@ export interface JoinContinuity {
 
 export const CONTINUITY_TOLERANCE = 1e-9;
 
+/**
+ * Value and derivatives up to `order` of each axis at t, by repeated synthetic division
+ * (Taylor shift): the k-th remainder is p⁽ᵏ⁾(t)/k!. One copy per axis, since every join of
+ * a spline is checked on every drag frame.
+ */
 function derivativesAt(segment: Segment, t: number, order: number): number[][] {
-  return Array.from({ length: order + 1 }, (_, k) =>
-    segment.map((axis) => {
-      let p = [...axis];
-      for (let j = 0; j < k; j++) p = derivativeFloat(p);
-      return evalPoly(p, t);
-    }),
-  );
+  const out = Array.from({ length: order + 1 }, () => Array<number>(segment.length).fill(0));
+  segment.forEach((axis, k) => {
+    const c = [...axis];
+    const n = c.length - 1;
+    let factorial = 1;
+    for (let j = 0; j <= Math.min(order, n); j++) {
+      for (let i = 1; i <= n - j; i++) c[i]! += c[i - 1]! * t;
+      out[j]![k] = c[n - j]! * factorial;
+      factorial *= j + 1;
+    }
+  });
+  return out;
 }
 
 function close(u: readonly number[], v: readonly number[], tol: number, scale: number): boolean {

@@ -22,6 +22,7 @@ import {
   deBoor,
   elevateDegree,
   evalPoly,
+  derivativeFloat,
   familySystem,
   flattenCubic,
   identity,
@@ -302,6 +303,20 @@ describe('B-splines', () => {
 
 describe('continuity at joins', () => {
   const pts = (n: number) => fc.array(fc.tuple(fc.integer({ min: -20, max: 20 }), fc.integer({ min: -20, max: 20 })), { minLength: n, maxLength: n });
+
+  it('the differences at a join are those of the derivatives taken term by term', () => {
+    const poly = fc.array(fc.integer({ min: -50, max: 50 }).map((n) => n / 4), { minLength: 1, maxLength: 6 });
+    const segment = fc.array(poly, { minLength: 2, maxLength: 2 });
+    const nth = (p: number[], k: number) => Array.from({ length: k }).reduce<number[]>((q) => derivativeFloat(q), p);
+    fc.assert(
+      fc.property(segment, segment, (a, b) => {
+        const { differences } = continuityAtJoin(a, b);
+        differences.forEach((row, k) =>
+          row.forEach((d, axis) => expect(near(d, evalPoly(nth(b[axis]!, k), 0) - evalPoly(nth(a[axis]!, k), 1), 1e-9)).toBe(true)),
+        );
+      }),
+    );
+  });
 
   it('Catmull-Rom joins are C¹, uniform B-spline joins C²', () => {
     fc.assert(
