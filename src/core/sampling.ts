@@ -91,55 +91,13 @@ export function samplePiecewise(segments: readonly AxisCoefficients[], count: nu
   return result;
 }
 
-/** Power-basis cubic → its Bézier control values (exact identity, used for flattening). */
+/** Power-basis cubic → its Bézier control values (an exact identity: a cubic is drawn as the Bézier it is). */
 export function powerToBezier(p: readonly number[]): [number, number, number, number] {
   const [a = 0, b = 0, c = 0, d = 0] = p.length === 4 ? p : [...Array<number>(4 - p.length).fill(0), ...p];
   return [d, d + c / 3, d + (2 * c) / 3 + b / 3, a + b + c + d];
 }
 
 const MAX_DEPTH = 16;
-
-/**
- * Adaptive flattening of a 2D cubic: subdivides (de Casteljau at ½) until both inner control
- * points lie within `tolerance` of the chord, so the polyline is never farther than that from
- * the curve (the control polygon bounds it). Returns [x0, y0, x1, y1, …] including both ends.
- * Give coefficients already in screen units for a tolerance in pixels.
- */
-export function flattenCubic(coefficients: AxisCoefficients, tolerance: number): number[] {
-  requireFinite(tolerance, 'tolerance');
-  if (!(tolerance > 0)) throw new SplineError('bad-argument', 'The flattening tolerance must be positive.');
-  const x = powerToBezier(coefficients[0]!);
-  const y = powerToBezier(coefficients[1]!);
-  const out = [x[0], y[0]];
-  subdivide(x, y, tolerance, 0, out);
-  return out;
-}
-
-function subdivide(x: readonly number[], y: readonly number[], tol: number, depth: number, out: number[]): void {
-  if (depth >= MAX_DEPTH || flatEnough(x, y, tol)) {
-    out.push(x[3]!, y[3]!);
-    return;
-  }
-  const [xl, xr] = halve(x);
-  const [yl, yr] = halve(y);
-  subdivide(xl, yl, tol, depth + 1, out);
-  subdivide(xr, yr, tol, depth + 1, out);
-}
-
-function halve(p: readonly number[]): [number[], number[]] {
-  const [p0, p1, p2, p3] = p as [number, number, number, number];
-  const a = (p0 + p1) / 2, b = (p1 + p2) / 2, c = (p2 + p3) / 2;
-  const d = (a + b) / 2, e = (b + c) / 2, m = (d + e) / 2;
-  return [[p0, a, d, m], [m, e, c, p3]];
-}
-
-/** Inner control points within tol of the chord segment bound the whole piece (convex hull). */
-function flatEnough(x: readonly number[], y: readonly number[], tol: number): boolean {
-  return (
-    distanceToSegment(x[1]!, y[1]!, x[0]!, y[0]!, x[3]!, y[3]!) <= tol &&
-    distanceToSegment(x[2]!, y[2]!, x[0]!, y[0]!, x[3]!, y[3]!) <= tol
-  );
-}
 
 export interface Flattening {
   /** [x0, y0, x1, y1, …] */

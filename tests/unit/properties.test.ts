@@ -24,7 +24,7 @@ import {
   evalPoly,
   derivativeFloat,
   familySystem,
-  flattenCubic,
+  powerToBezier,
   identity,
   insertKnot,
   insideConvex,
@@ -42,7 +42,6 @@ import {
   derivativeAt,
   pointAt,
   transformCoefficients,
-  distanceToSegment,
   arcLength,
   type Constraint,
   basisFromConstraints,
@@ -403,17 +402,11 @@ describe('geometry', () => {
     );
   });
 
-  it('adaptive flattening stays within its tolerance of the curve', () => {
+  it('a cubic drawn as a Bézier: its control values give back the same polynomial', () => {
     fc.assert(
-      fc.property(fc.array(point2, { minLength: 4, maxLength: 4 }), fc.double({ min: 0.05, max: 2, noNaN: true }), (pts, tol) => {
-        const coeffs = segmentOf('bezier', pts);
-        const poly = flattenCubic(coeffs, tol);
-        for (let s = 0; s <= 64; s++) {
-          const [x, y] = pointAt(coeffs, s / 64) as [number, number];
-          let best = Infinity;
-          for (let i = 0; i + 3 < poly.length; i += 2) best = Math.min(best, distanceToSegment(x, y, poly[i]!, poly[i + 1]!, poly[i + 2]!, poly[i + 3]!));
-          expect(best).toBeLessThanOrEqual(tol * (1 + 1e-9) + 1e-9);
-        }
+      fc.property(fc.array(coord, { minLength: 1, maxLength: 4 }), t01, (p, t) => {
+        const controls = powerToBezier(p).map((v) => [v]);
+        expect(near(bezierPoint(controls, t)[0]!, evalPoly(p, t), 1e-9)).toBe(true);
       }),
     );
   });

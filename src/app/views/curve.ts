@@ -1,9 +1,9 @@
-import { flattenCubic, sampleCubic, transformCoefficients } from '../../core';
+import { powerToBezier, sampleCubic, transformCoefficients } from '../../core';
 import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, type Frame } from './frame';
+import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, xy, type Frame } from './frame';
 import { handlePointer } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
 
@@ -14,8 +14,8 @@ const PAD = 24;
 const SNAP = 0.05;
 const KEY_STEP = 0.1;
 const KEY_STEP_LARGE = 1;
-/** Flattening tolerance in SVG units (≈ a third of a pixel at 1:1). */
-const FLAT_TOLERANCE = 0.3;
+/** Samples of a polynomial above degree 3 (Lagrange through many points), drawn as a polyline. */
+const HIGH_DEGREE_SAMPLES = 256;
 const frameFor = (bounds: [number, number, number, number]): Frame => fitFrame(bounds, { width: W, height: H, pad: PAD });
 
 function niceStep(span: number): number {
@@ -27,15 +27,15 @@ function niceStep(span: number): number {
 function segmentPath(f: Frame, segment: readonly (readonly number[])[], projection: [number, number]): string {
   const planar = [segment[projection[0]]!, segment[projection[1]]!];
   const screen = transformCoefficients(planar, { linear: [[f.scale, 0], [0, -f.scale]], translation: [f.ox, f.oy] });
-  let flat: number[];
   if (planar[0]!.length <= 4) {
-    const padded = screen.map((p) => [...Array<number>(4 - p.length).fill(0), ...p]);
-    flat = flattenCubic(padded, FLAT_TOLERANCE);
-  } else {
-    flat = Array.from(sampleCubic(screen, 256));
+    // A cubic is exactly one Bézier segment: the browser draws it from four points, where a
+    // polyline would need dozens, each written out here and parsed again on every drag frame.
+    const [x, y] = [powerToBezier(screen[0]!), powerToBezier(screen[1]!)];
+    return `M${xy(x[0], y[0])}C${xy(x[1], y[1])} ${xy(x[2], y[2])} ${xy(x[3], y[3])}`;
   }
+  const flat = sampleCubic(screen, HIGH_DEGREE_SAMPLES);
   let d = '';
-  for (let i = 0; i < flat.length; i += 2) d += `${i === 0 ? 'M' : 'L'}${flat[i]!.toFixed(2)} ${flat[i + 1]!.toFixed(2)}`;
+  for (let i = 0; i < flat.length; i += 2) d += `${i === 0 ? 'M' : 'L'}${xy(flat[i]!, flat[i + 1]!)}`;
   return d;
 }
 
@@ -201,22 +201,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     return toScreen(frame, [p[projection[0]] ?? 0, p[projection[1]] ?? 0]);
   }
 
-  /**
-   * Flattened segments of the last frame and this one, by coefficients and frame: a drag moves
-   * one point, and of a long spline only the segments it reaches change.
-   */
-  let lastPaths = new Map<string, string>();
-  let nextPaths = new Map<string, string>();
-  function cachedSegmentPath(segment: readonly (readonly number[])[]): string {
-    const key = `${segment.map((axis) => axis.join()).join(';')}|${frame.scale},${frame.ox},${frame.oy}|${projection.join()}`;
-    const d = nextPaths.get(key) ?? lastPaths.get(key) ?? segmentPath(frame, segment, projection);
-    nextPaths.set(key, d);
-    return d;
-  }
-
   function drawShapes(scene: CurveScene) {
-    lastPaths = nextPaths;
-    nextPaths = new Map();
     const seen = new Set<string>();
     for (const shape of scene.shapes) {
       seen.add(shape.id);
@@ -228,7 +213,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       }
       setAttr(path, 'class', shapeClass(shape));
       const d = shape.segments
-        ? shape.segments.map((s) => cachedSegmentPath(s)).join('')
+        ? shape.segments.map((s) => segmentPath(frame, s, projection)).join('')
         : pathFromPoints((shape.polyline ?? []).map(project), false, shape.pairs);
       setAttr(path, 'd', d);
       if (shape.dots && shape.polyline) {

@@ -26,9 +26,12 @@ export const toScreen = (f: Frame, p: readonly number[]): [number, number] => [f
 export const toWorld = (f: Frame, x: number, y: number): [number, number] => [(x - f.ox) / f.scale, (f.oy - y) / f.scale];
 
 /** An SVG path through screen points; with `pairs`, every other point starts a new piece. */
+/** A point in path data: two decimals are a hundredth of a pixel at 1:1. */
+export const xy = (x: number, y: number): string => `${x.toFixed(2)} ${y.toFixed(2)}`;
+
 export function pathFromPoints(points: readonly (readonly number[])[], closed = false, pairs = false): string {
   if (points.length === 0) return '';
-  const body = points.map((p, i) => `${i === 0 || (pairs && i % 2 === 0) ? 'M' : 'L'}${p[0]!.toFixed(2)} ${p[1]!.toFixed(2)}`).join('');
+  const body = points.map((p, i) => `${i === 0 || (pairs && i % 2 === 0) ? 'M' : 'L'}${xy(p[0]!, p[1]!)}`).join('');
   return closed ? `${body}Z` : body;
 }
 
