@@ -14,8 +14,10 @@ import { setText } from './views/registry';
  *   lays digits out by text flow and gives every digit the same height, so this is the very
  *   output a fresh typeset would give;
  * - a matrix or aligned entry that changes form (3 ↔ −³⁄₂₀) is typeset alone and swapped in.
- *   Its row keeps its height, which differs from a fresh typeset's by at most 0.005 em.
- * Anything else (a term appears, a binary sign flips) is typeset afresh. The MathML that
+ *   Its row keeps its height, which differs from a fresh typeset's by at most 0.005 em;
+ * - a binary + or − between terms that flips gets the other character: KaTeX sets both with the
+ *   same width and spacing.
+ * Anything else (a term appears or goes) is typeset afresh. The MathML that
  * screen readers use is rebuilt once the numbers have been still for a moment and no pointer
  * is down. Marking the values adds an mrow around signed numbers in the first MathML; it reads the same.
  */
@@ -40,11 +42,15 @@ interface Slot {
 interface Typeset {
   tex: string;
   display: boolean;
-  /** The TeX with every value replaced by `#`: equal shapes differ only in values. */
+  /** The TeX with every value replaced by `#` and every binary sign by `±`: equal shapes differ only in those. */
   shape: string;
   values: Value[];
   /** Each value's output, or null where the output cannot be patched. */
   slots: Slot[] | null;
+  /** The binary + and − between terms, in order. */
+  signs: string[];
+  /** Each sign's output span, or null if they could not be told apart. */
+  signSlots: HTMLElement[] | null;
 }
 
 const typeset = new WeakMap<Element, Typeset>();
@@ -70,10 +76,11 @@ function matchAt(re: RegExp, text: string, at: number): RegExpExecArray | null {
 }
 
 /** Splits TeX into its shape and its values, marking each value with \htmlData so its output can be found. */
-function valuesOf(tex: string): { shape: string; values: Value[]; marked: string } {
+function valuesOf(tex: string): { shape: string; values: Value[]; signs: string[]; marked: string } {
   let shape = '';
   let marked = '';
   const values: Value[] = [];
+  const signs: string[] = [];
   let environments = 0;
   /** Open brace groups: true for the arguments of SMALLER_ARGUMENTS. */
   const groups: boolean[] = [];
@@ -131,6 +138,12 @@ function valuesOf(tex: string): { shape: string; values: Value[]; marked: string
     } else if (c === '^' || c === '_') {
       keep(c);
       smallerPending = 1;
+    } else if ((c === '+' || c === '-') && !operandStart) {
+      // A binary sign: + and − are set alike (same width, same spacing), so a flip is a patch.
+      signs.push(c);
+      shape += '±';
+      marked += c;
+      operandStart = true;
     } else {
       // A single-character argument (t^3) uses up one pending argument.
       if (smallerPending > 0 && c.trim()) smallerPending--;
@@ -138,7 +151,16 @@ function valuesOf(tex: string): { shape: string; values: Value[]; marked: string
     }
     i++;
   }
-  return { shape, values, marked };
+  return { shape, values, signs, marked };
+}
+
+/** KaTeX's output for a binary sign: the character it sets. */
+const SIGN_OUTPUT: Record<string, string> = { '+': '+', '-': '\u2212' };
+
+/** The output spans of the binary signs, in order, if they match the TeX's one for one. */
+function signSpans(el: HTMLElement, signs: readonly string[]): HTMLElement[] | null {
+  const spans = [...el.querySelectorAll<HTMLElement>('.katex-html .mbin')].filter((s) => s.textContent === '+' || s.textContent === '\u2212');
+  return spans.length === signs.length && spans.every((s, i) => s.textContent === SIGN_OUTPUT[signs[i]!]) ? spans : null;
 }
 
 const OPTIONS = {
@@ -159,7 +181,7 @@ function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
 }
 
 function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
-  const { shape, values, marked } = valuesOf(tex);
+  const { shape, values, signs, marked } = valuesOf(tex);
   katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'htmlAndMathml' });
   const annotation = el.querySelector('annotation');
   if (annotation) annotation.textContent = tex;
@@ -170,7 +192,7 @@ function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
     if (slots && values[n]) slots[n] = { wrapper, digits: digitSpans(wrapper, values[n]) };
     else slots = null;
   });
-  typeset.set(el, { tex, display, shape, values, slots });
+  typeset.set(el, { tex, display, shape, values, slots, signs, signSlots: signSpans(el, signs) });
   staleMathML.delete(el);
 }
 
@@ -229,9 +251,12 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   el.dataset.tex = tex;
   if (last?.slots && last.display === display) {
     const next = valuesOf(tex);
-    if (next.shape === last.shape && patch(last, next.values)) {
+    const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
+    if (next.shape === last.shape && !(signsChange && !last.signSlots) && patch(last, next.values)) {
+      if (signsChange) next.signs.forEach((sign, i) => setText(last.signSlots![i]!, SIGN_OUTPUT[sign]!));
       last.tex = tex;
       last.values = next.values;
+      last.signs = next.signs;
       staleMathML.add(el);
       scheduleSettle();
       return;
