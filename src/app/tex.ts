@@ -181,6 +181,7 @@ function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
 }
 
 function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
+  el.dataset.tex = tex;
   const { shape, values, signs, marked } = valuesOf(tex);
   katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'htmlAndMathml' });
   const annotation = el.querySelector('annotation');
@@ -245,10 +246,35 @@ export function beforeFirstFormula(prepare: () => void): void {
   beforeFirst = prepare;
 }
 
+/**
+ * While a pointer is down, at most this many formulas are typeset afresh per frame; the others
+ * keep their last output and wait for the next frame. A fresh typeset of a large formula takes
+ * 10–30 ms here, and two in one frame (a term appears in two formulas at once) drop a frame.
+ * Patches are not limited: they cost a fraction of a millisecond.
+ */
+const FRESH_PER_FRAME = 1;
+let freshThisFrame = 0;
+const postponed = new Map<HTMLElement, { tex: string; display: boolean }>();
+/** A new frame's allowance, or the lift's (no limit), goes first to the formulas that waited. */
+function typesetPostponed(): void {
+  freshThisFrame = 0;
+  for (const [el, { tex, display }] of [...postponed]) renderTeX(el, tex, display);
+}
+let nextFrame = 0;
+const onNextFrame = () => {
+  if (!nextFrame) {
+    nextFrame = requestAnimationFrame(() => {
+      nextFrame = 0;
+      typesetPostponed();
+    });
+  }
+};
+onPointerLift(typesetPostponed);
+
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
+  postponed.delete(el);
   const last = typeset.get(el);
   if (last?.tex === tex && last.display === display) return;
-  el.dataset.tex = tex;
   if (last?.slots && last.display === display) {
     const next = valuesOf(tex);
     const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
@@ -257,10 +283,20 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
       last.tex = tex;
       last.values = next.values;
       last.signs = next.signs;
+      el.dataset.tex = tex;
       staleMathML.add(el);
       scheduleSettle();
       return;
     }
+  }
+  if (isPointerDown()) {
+    if (freshThisFrame >= FRESH_PER_FRAME) {
+      postponed.set(el, { tex, display });
+      onNextFrame();
+      return;
+    }
+    freshThisFrame++;
+    onNextFrame();
   }
   if (beforeFirst) {
     const prepare = beforeFirst;

@@ -1,10 +1,13 @@
-import { expect, openLesson, test } from './fixtures';
+import { expect, openLesson, tableText, test } from './fixtures';
 
 /**
  * Formulas whose numbers change are patched in place (src/app/tex.ts) rather than typeset
  * again. A patch must leave exactly what a fresh typeset of the new TeX gives: the reload
  * below typesets the same state afresh, and the two outputs are compared node for node.
  */
+/** A table field's text ("1.15", "-23/20") as a number. */
+const exactNumber = (text: string) => (text.includes('/') ? Number(text.split('/')[0]) / Number(text.split('/')[1]) : Number(text));
+
 test.describe('patched formulas', () => {
   test('new digits and a flipped binary sign read exactly as a fresh typeset', async ({ page, errors }) => {
     void errors;
@@ -26,5 +29,48 @@ test.describe('patched formulas', () => {
     const fresh = await block.locator('.katex-html').evaluate((node) => ({ kept: Boolean((node as HTMLElement & { kept?: boolean }).kept), html: node.innerHTML }));
     expect(fresh.kept).toBe(false);
     expect(patched.html).toBe(fresh.html);
+  });
+
+  test('a drag typesets at most one formula afresh per frame, and every formula is current once the pointer lifts', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'lagrange');
+    // Count the fresh typesets (new KaTeX output in a formula block) in each animation frame.
+    await page.evaluate(() => {
+      const w = window as unknown as { frames: number[]; frame: number };
+      w.frames = [0];
+      w.frame = 0;
+      const tick = () => {
+        w.frames[++w.frame] = 0;
+        requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+      new MutationObserver((records) => {
+        for (const r of records) if ((r.target as Element).classList.contains('tex') && r.addedNodes.length) w.frames[w.frame]!++;
+      }).observe(document.querySelector('[data-view="equations"]')!, { subtree: true, childList: true });
+    });
+    // P0 starts at y = 0: leaving it makes a constant term appear in y(t), while x₀ changes form
+    // in Step 4 — two formulas that need a fresh typeset in the same frames.
+    const start = (await tableText(page))[0]!.map(exactNumber);
+    const dot = page.locator('[data-view="curve"] .handle[data-id="p0"] .handle-dot');
+    const box = (await dot.boundingBox())!;
+    const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 30; i++) await page.mouse.move(x + 3 * i, y - 2 * i);
+    const during = await page.evaluate(() => (window as unknown as { frames: number[] }).frames);
+    await page.mouse.up();
+    expect(during.reduce((a, b) => a + b, 0), 'the drag needed fresh typesets').toBeGreaterThanOrEqual(2);
+    expect(Math.max(...during)).toBeLessThanOrEqual(1);
+    // After the lift every formula shows the final state: the same TeX and text as a fresh page.
+    const shown = () => page.locator('[data-view="equations"] .tex').evaluateAll((blocks) => blocks.map((b) => [(b as HTMLElement).dataset.tex, b.querySelector('.katex-html')?.textContent]));
+    const lifted = await shown();
+    // The state is saved a moment after the change; the reload typesets it from scratch.
+    const stored = () => page.evaluate(() => (JSON.parse(localStorage.getItem('spline-lab:v1:lesson:lagrange') ?? '{}') as { points?: number[][] }).points?.[0] ?? null);
+    const final = (await tableText(page))[0]!.map(exactNumber);
+    expect(final).not.toEqual(start);
+    await expect.poll(stored).toEqual(final);
+    await page.reload();
+    await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
+    expect(lifted).toEqual(await shown());
   });
 });
