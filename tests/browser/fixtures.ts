@@ -35,7 +35,8 @@ export async function shownCoefficients(page: Page): Promise<Record<string, stri
 }
 
 /** Drags a handle (by data-id) by a world-independent pixel offset. */
-export async function dragHandle(page: Page, id: string, dx: number, dy: number): Promise<void> {
+/** Presses the pointer on the centre of curve handle `id` and leaves it down; returns where. */
+export async function pressHandle(page: Page, id: string): Promise<[number, number]> {
   const handle = page.locator(`[data-view="curve"] .handle[data-id="${id}"] .handle-dot`);
   await handle.scrollIntoViewIfNeeded();
   const box = (await handle.boundingBox())!;
@@ -43,6 +44,11 @@ export async function dragHandle(page: Page, id: string, dx: number, dy: number)
   const y = box.y + box.height / 2;
   await page.mouse.move(x, y);
   await page.mouse.down();
+  return [x, y];
+}
+
+export async function dragHandle(page: Page, id: string, dx: number, dy: number): Promise<void> {
+  const [x, y] = await pressHandle(page, id);
   for (let i = 1; i <= 8; i++) await page.mouse.move(x + (dx * i) / 8, y + (dy * i) / 8);
   await page.mouse.up();
 }

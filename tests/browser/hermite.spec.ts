@@ -1,5 +1,5 @@
 import { cubicCoefficientsExact } from '../../src/core';
-import { dragHandle, expect, openLesson, shownCoefficients, test } from './fixtures';
+import { dragHandle, expect, openLesson, pressHandle, shownCoefficients, test } from './fixtures';
 
 const COEFFICIENT_AXES = ['x', 'y'] as const;
 
@@ -81,11 +81,7 @@ test.describe('Hermite lesson', () => {
     const coefficients = page.locator('[data-view="coefficients"]');
     // The premise: at this size the coefficients are below the fold.
     expect((await coefficients.boundingBox())!.y).toBeGreaterThan(800);
-    const dot = page.locator('[data-view="curve"] .handle[data-id="p1"] .handle-dot');
-    const box = (await dot.boundingBox())!;
-    const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
-    await page.mouse.move(x, y);
-    await page.mouse.down();
+    const [x, y] = await pressHandle(page, 'p1');
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
     await expect.poll(async () => (await coreCoefficients(page)).x).not.toEqual(['3', '-5', '1', '3']);
     const during = await coreCoefficients(page);
@@ -145,11 +141,7 @@ test.describe('Hermite lesson', () => {
         panels.map((p) => ({ view: (p as HTMLElement).dataset.view, top: p.getBoundingClientRect().top + scrollY, height: p.getBoundingClientRect().height, held: p.classList.contains('held'), clipped: p.scrollHeight > p.clientHeight + 1, inline: (p as HTMLElement).style.height })),
       );
     const before = await boxes();
-    const dot = page.locator('[data-view="curve"] .handle[data-id="p1"] .handle-dot');
-    const box = (await dot.boundingBox())!;
-    const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
-    await page.mouse.move(x, y);
-    await page.mouse.down();
+    const [x, y] = await pressHandle(page, 'p1');
     // Odd steps give fractions in the equations and matrices: content that can grow taller.
     for (let i = 1; i <= 12; i++) {
       await page.mouse.move(x + 7 * i, y - 5 * i);

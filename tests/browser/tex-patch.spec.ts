@@ -1,4 +1,4 @@
-import { expect, openLesson, tableText, test } from './fixtures';
+import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
 
 /**
  * Formulas whose numbers change are patched in place (src/app/tex.ts) rather than typeset
@@ -51,11 +51,7 @@ test.describe('patched formulas', () => {
     // P0 starts at y = 0: leaving it makes a constant term appear in y(t), while x₀ changes form
     // in Step 4 — two formulas that need a fresh typeset in the same frames.
     const start = (await tableText(page))[0]!.map(exactNumber);
-    const dot = page.locator('[data-view="curve"] .handle[data-id="p0"] .handle-dot');
-    const box = (await dot.boundingBox())!;
-    const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
-    await page.mouse.move(x, y);
-    await page.mouse.down();
+    const [x, y] = await pressHandle(page, 'p0');
     for (let i = 1; i <= 30; i++) await page.mouse.move(x + 3 * i, y - 2 * i);
     const during = await page.evaluate(() => (window as unknown as { frames: number[] }).frames);
     await page.mouse.up();
