@@ -103,20 +103,15 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     ctx.setState(lesson.moveHandle(state, id, full));
   };
   const snap = (x: number, free: boolean) => (free ? Number(x.toFixed(4)) : Math.round(x / SNAP) * SNAP);
-  const pointerWorld = (e: PointerEvent | MouseEvent): [number, number] => {
+  /** Where the pointer is in world units, snapped unless `free`. */
+  const pointerWorld = (e: PointerEvent | MouseEvent, free: boolean): number[] => {
     const pt = viewBoxPoint(plot, e);
-    return pt ? toWorld(frame, pt[0], pt[1]) : [0, 0];
+    return (pt ? toWorld(frame, pt[0], pt[1]) : [0, 0]).map((x) => snap(x, free));
   };
 
   const pointer = handlePointer(plot, root, {
-    drag: (id, e) => {
-      const [x, y] = pointerWorld(e);
-      move(id, [snap(x, e.altKey), snap(y, e.altKey)]);
-    },
-    place: (id, e) => {
-      const [x, y] = pointerWorld(e);
-      move(id, [snap(x, false), snap(y, false)]);
-    },
+    drag: (id, e) => move(id, pointerWorld(e, e.altKey)),
+    place: (id, e) => move(id, pointerWorld(e, false)),
     selected: (id) => {
       handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
       root.classList.toggle('has-selection', id !== null);

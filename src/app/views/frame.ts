@@ -25,10 +25,10 @@ export function frameFor(bounds: [number, number, number, number], box: ViewBox)
 export const toScreen = (f: Frame, p: readonly number[]): [number, number] => [f.ox + p[0]! * f.scale, f.oy - p[1]! * f.scale];
 export const toWorld = (f: Frame, x: number, y: number): [number, number] => [(x - f.ox) / f.scale, (f.oy - y) / f.scale];
 
-/** An SVG path through screen points; with `pairs`, every other point starts a new piece. */
 /** A point in path data: two decimals are a hundredth of a pixel at 1:1. */
 export const xy = (x: number, y: number): string => `${x.toFixed(2)} ${y.toFixed(2)}`;
 
+/** An SVG path through screen points; with `pairs`, every other point starts a new piece. */
 export function pathFromPoints(points: readonly (readonly number[])[], closed = false, pairs = false): string {
   if (points.length === 0) return '';
   const body = points.map((p, i) => `${i === 0 || (pairs && i % 2 === 0) ? 'M' : 'L'}${xy(p[0]!, p[1]!)}`).join('');
