@@ -1,4 +1,4 @@
-import { continuityAtJoin, rescalePoly, type JoinContinuity } from '../../core';
+import { continuityAtJoin, derivativeFloat, evalPoly, rescalePoly, type JoinContinuity } from '../../core';
 import { defineLesson, withPoint } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
 import { curveSamples, fitBounds } from '../model/scene';
@@ -63,28 +63,16 @@ const SAMPLES_PER_PIECE = 64;
 /** A curve "passes through" a point when it comes this close, relative to the size of the picture. */
 const THROUGH_TOLERANCE = 1e-7;
 
-/** |c(t) − p|² for a piece's per-axis polynomials, by Horner's rule without an array per call. */
+/** |c(t) − p|² for a piece's per-axis polynomials, without an array per call. */
 function squaredDistance(coefficients: readonly (readonly number[])[], p: readonly number[], t: number): number {
   let sum = 0;
-  for (let k = 0; k < coefficients.length; k++) {
-    const axis = coefficients[k]!;
-    let value = 0;
-    for (const c of axis) value = value * t + c;
-    sum += (value - p[k]!) ** 2;
-  }
+  for (let k = 0; k < coefficients.length; k++) sum += (evalPoly(coefficients[k]!, t) - p[k]!) ** 2;
   return sum;
 }
 
 /** A bound on the piece's speed |c′(t)| over t ∈ [0, 1]: per axis, the sum of |coefficients| of x′(t). */
 function speedBound(coefficients: readonly (readonly number[])[]): number {
-  let sum = 0;
-  for (const axis of coefficients) {
-    const degree = axis.length - 1;
-    let axisBound = 0;
-    axis.forEach((c, i) => (axisBound += Math.abs(c) * (degree - i)));
-    sum += axisBound ** 2;
-  }
-  return Math.sqrt(sum);
+  return Math.hypot(...coefficients.map((axis) => derivativeFloat(axis).reduce((sum, c) => sum + Math.abs(c), 0)));
 }
 
 /** Ternary search for the nearest t in [a, b] (the squared distance is taken as unimodal on so short a span). */
@@ -102,15 +90,15 @@ function nearestOn(coefficients: readonly (readonly number[])[], p: readonly num
  * Whether the curve as drawn comes within `tolerance` of p. First the parameters where a piece
  * is built to pass (its nodes); then, for a pass anywhere else, every span between samples
  * that could hold one: on a span of width h, with speed at most L, the curve is at least
- * (d₀ + d₁)/2 − L·h/2 from p, where d₀, d₁ are the distances at its ends. Only the spans
- * that bound does not rule out are refined. This runs for every point and piece on every frame of a drag.
+ * (d₀ + d₁)/2 − L·h/2 from p, where d₀, d₁ are the distances at its ends (`reaches` holds
+ * each piece's L·h/2). Only the spans that bound does not rule out are refined. This runs for every point and piece on every frame of a drag.
  */
-function comesWithin(pieces: readonly Piece[], p: readonly number[], tolerance: number): boolean {
+function comesWithin(pieces: readonly Piece[], reaches: readonly number[], p: readonly number[], tolerance: number): boolean {
   const within = (coefficients: Piece['coefficients'], t: number) => squaredDistance(coefficients, p, t) <= tolerance ** 2;
   if (pieces.some(({ coefficients, nodes }) => nodes.some((t) => within(coefficients, t)))) return true;
   const h = 1 / SAMPLES_PER_PIECE;
-  for (const { coefficients } of pieces) {
-    const reach = (speedBound(coefficients) * h) / 2;
+  for (const [j, { coefficients }] of pieces.entries()) {
+    const reach = reaches[j]!;
     let before = Math.sqrt(squaredDistance(coefficients, p, 0));
     for (let s = 1; s <= SAMPLES_PER_PIECE; s++) {
       const after = Math.sqrt(squaredDistance(coefficients, p, s * h));
@@ -138,7 +126,9 @@ interface Measured {
 
 function measure(family: Family, points: Points, tolerance: number): Measured {
   const pieces = family.pieces(points);
-  const through = range(0, points.length).filter((i) => comesWithin(pieces, points[i]!, tolerance));
+  // The speed bound belongs to the piece: found once, not once per point.
+  const reaches = pieces.map(({ coefficients }) => speedBound(coefficients) / (2 * SAMPLES_PER_PIECE));
+  const through = range(0, points.length).filter((i) => comesWithin(pieces, reaches, points[i]!, tolerance));
   const joins = pieces.slice(1).map((b, j) => continuityAtJoin(pieces[j]!.coefficients, b.coefficients));
   return {
     family, pieces, through, joins,
