@@ -7,12 +7,9 @@ import katexCss from 'katex/dist/katex.min.css?inline';
 import appCss from './styles.css?inline';
 import './app/views';
 import './app/lessons';
+import './app/fonts';
 import { getLesson } from './app/lesson';
 import { mountLesson, type MountedLesson } from './app/shell';
-import { registerFirstFonts } from './app/fonts';
-import { beforeFirstFormula } from './app/tex';
-
-beforeFirstFormula(registerFirstFonts);
 
 const FONT_FACE = /@font-face\s*{[^}]*}/g;
 /** The app's :root rules (palette, fonts) apply to the element itself inside its shadow tree. */

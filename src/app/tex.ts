@@ -241,7 +241,7 @@ function settle(): void {
 const scheduleSettle = whenQuiet(SETTLE_MS, settle);
 
 let beforeFirst: (() => void) | null = null;
-/** Runs `prepare` once, just before the first formula is typeset (the entry points pass the fonts). */
+/** Runs `prepare` once, just before the first formula is typeset (app/fonts.ts registers its faces so). */
 export function beforeFirstFormula(prepare: () => void): void {
   beforeFirst = prepare;
 }
