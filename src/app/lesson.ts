@@ -97,6 +97,15 @@ export function allLessons(): LessonDefinition[] {
   return [...registry.values()].sort((a, b) => a.order - b.order);
 }
 
+/** Whether two states show the same thing (a drag that snaps to where the point already is changes nothing). */
+export function sameState(a: LessonState, b: LessonState): boolean {
+  if (a === b) return true;
+  if (a.t !== b.t || a.points.length !== b.points.length) return false;
+  if (!a.points.every((p, i) => p.length === b.points[i]!.length && p.every((x, k) => Object.is(x, b.points[i]![k])))) return false;
+  const keys = Object.keys(a.options);
+  return keys.length === Object.keys(b.options).length && keys.every((k) => Object.is(a.options[k], b.options[k]));
+}
+
 /** Replaces one geometry row immutably. */
 export function withPoint(state: LessonState, index: number, point: readonly number[]): LessonState {
   const points = state.points.map((p, i) => (i === index ? [...point] : p));

@@ -2,7 +2,7 @@
  * Mounting a lesson: its chrome, controls and views, and the one-way pipeline
  * inputs → state → derive (core) → views.
  */
-import { allLessons, checkPointCount, getLesson, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
+import { allLessons, checkPointCount, getLesson, sameState, type Control, type LessonDefinition, type LessonState, type ViewName } from './lesson';
 import type { LessonModel } from './model/types';
 import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
@@ -130,7 +130,7 @@ export interface MountOptions {
 
 export function mountLesson(container: HTMLElement, lesson: LessonDefinition, options: MountOptions = {}): MountedLesson {
   const loaded = options.initial ? { state: options.initial, notice: options.notice } : options.persist === false ? { state: lesson.initial(), notice: options.notice } : { ...loadState(lesson), ...(options.notice ? { notice: options.notice } : {}) };
-  const store = new Store<LessonState>(loaded.state);
+  const store = new Store<LessonState>(loaded.state, sameState);
   const root = el('section', { className: 'lesson', attrs: { 'data-lesson': lesson.id, 'aria-labelledby': `title-${lesson.id}` } });
   const head = el('header', { className: 'slide-head' });
   const title = el('h1', { text: lesson.title, attrs: { id: `title-${lesson.id}` } });
@@ -164,7 +164,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   const ctx: ViewContext = {
     lesson,
     getState: () => store.state,
-    setState: (next) => store.set(next),
+    setState: (next, timing) => (timing?.now ? store.setNow(next) : store.set(next)),
     highlight: (index) => {
       if (index === null) delete root.dataset.highlight;
       else root.dataset.highlight = String(index % 4);

@@ -1,6 +1,7 @@
 /**
  * The one state of a lesson. Inputs call `set`; subscribers (the views) run once per
- * animation frame with the newest state, so every view updates in the same frame.
+ * animation frame with the newest state, so every view updates in the same frame. A state
+ * equal to the current one is no change: nothing is drawn again.
  */
 export type Listener<S> = (state: S) => void;
 
@@ -9,7 +10,10 @@ export class Store<S> {
   private readonly listeners = new Set<Listener<S>>();
   private frame = 0;
 
-  constructor(initial: S) {
+  constructor(
+    initial: S,
+    private readonly equal: (a: S, b: S) => boolean = Object.is,
+  ) {
     this.current = initial;
   }
 
@@ -18,6 +22,7 @@ export class Store<S> {
   }
 
   set(next: S): void {
+    if (this.equal(next, this.current)) return;
     this.current = next;
     if (this.frame === 0) {
       this.frame = requestAnimationFrame(() => {
@@ -27,8 +32,17 @@ export class Store<S> {
     }
   }
 
-  update(change: (state: S) => S): void {
-    this.set(change(this.current));
+  /**
+   * Sets the state and draws it in this task. For input the browser already delivers once per
+   * frame (pointer moves, an animation's frame callback): waiting for another frame callback
+   * would only add one, and it costs a drag a fifth of a millisecond per move here.
+   */
+  setNow(next: S): void {
+    if (this.equal(next, this.current)) return;
+    this.current = next;
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.frame = 0;
+    this.flush();
   }
 
   /** Runs listeners now (first paint, tests of the pipeline). */

@@ -255,17 +255,21 @@ export function beforeFirstFormula(prepare: () => void): void {
 const FRESH_PER_FRAME = 1;
 let freshThisFrame = 0;
 const postponed = new Map<HTMLElement, { tex: string; display: boolean }>();
-/** A new frame's allowance, or the lift's (no limit), goes first to the formulas that waited. */
 function typesetPostponed(): void {
-  freshThisFrame = 0;
   for (const [el, { tex, display }] of [...postponed]) renderTeX(el, tex, display);
 }
+/**
+ * A frame runs its pointer events, then its frame callbacks: a drag is drawn in the first, and
+ * this callback, the frame's last script, spends what is left of the allowance on the formulas
+ * that waited before it renews it for the next frame.
+ */
 let nextFrame = 0;
 const onNextFrame = () => {
   if (!nextFrame) {
     nextFrame = requestAnimationFrame(() => {
       nextFrame = 0;
       typesetPostponed();
+      freshThisFrame = 0;
     });
   }
 };
@@ -290,13 +294,12 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
     }
   }
   if (isPointerDown()) {
+    onNextFrame();
     if (freshThisFrame >= FRESH_PER_FRAME) {
       postponed.set(el, { tex, display });
-      onNextFrame();
       return;
     }
     freshThisFrame++;
-    onNextFrame();
   }
   if (beforeFirst) {
     const prepare = beforeFirst;

@@ -35,17 +35,20 @@ test.describe('patched formulas', () => {
     void errors;
     await openLesson(page, 'lagrange');
     // Count the fresh typesets (new KaTeX output in a formula block) in each animation frame.
+    // A frame's callbacks get the time the frame began, and its pointer events and callbacks
+    // all run after that time and before the next frame's: each typeset is counted in the
+    // last frame begun before it.
     await page.evaluate(() => {
-      const w = window as unknown as { frames: number[]; frame: number };
-      w.frames = [0];
-      w.frame = 0;
-      const tick = () => {
-        w.frames[++w.frame] = 0;
+      const w = window as unknown as { frameStarts: number[]; typesets: number[] };
+      w.frameStarts = [];
+      w.typesets = [];
+      const tick = (start: number) => {
+        w.frameStarts.push(start);
         requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
       new MutationObserver((records) => {
-        for (const r of records) if ((r.target as Element).classList.contains('tex') && r.addedNodes.length) w.frames[w.frame]!++;
+        for (const r of records) if ((r.target as Element).classList.contains('tex') && r.addedNodes.length) w.typesets.push(performance.now());
       }).observe(document.querySelector('[data-view="equations"]')!, { subtree: true, childList: true });
     });
     // P0 starts at y = 0: leaving it makes a constant term appear in y(t), while x₀ changes form
@@ -53,7 +56,15 @@ test.describe('patched formulas', () => {
     const start = (await tableText(page))[0]!.map(exactNumber);
     const [x, y] = await pressHandle(page, 'p0');
     for (let i = 1; i <= 30; i++) await page.mouse.move(x + 3 * i, y - 2 * i);
-    const during = await page.evaluate(() => (window as unknown as { frames: number[] }).frames);
+    const during = await page.evaluate(() => {
+      const { frameStarts, typesets } = window as unknown as { frameStarts: number[]; typesets: number[] };
+      const perFrame = new Map<number, number>();
+      for (const at of typesets) {
+        const frame = frameStarts.filter((start) => start <= at).length;
+        perFrame.set(frame, (perFrame.get(frame) ?? 0) + 1);
+      }
+      return [...perFrame.values()];
+    });
     await page.mouse.up();
     expect(during.reduce((a, b) => a + b, 0), 'the drag needed fresh typesets').toBeGreaterThanOrEqual(2);
     expect(Math.max(...during)).toBeLessThanOrEqual(1);

@@ -91,7 +91,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   let lastGridKey = '';
 
   const lesson = ctx.lesson;
-  const move = (id: string, world: number[]) => {
+  const move = (id: string, world: number[], timing?: { now: boolean }) => {
     if (!lesson.moveHandle) return;
     const state = ctx.getState();
     const h = handles.find((x) => x.id === id);
@@ -100,7 +100,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     const full = [...h.position];
     full[projection[0]] = world[0]!;
     full[projection[1]] = world[1]!;
-    ctx.setState(lesson.moveHandle(state, id, full));
+    ctx.setState(lesson.moveHandle(state, id, full), timing);
   };
   const snap = (x: number, free: boolean) => (free ? Number(x.toFixed(4)) : Math.round(x / SNAP) * SNAP);
   /** Where the pointer is in world units, snapped unless `free`. */
@@ -110,7 +110,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   };
 
   const pointer = handlePointer(plot, root, {
-    drag: (id, e) => move(id, pointerWorld(e, e.altKey)),
+    // Pointer moves come once per frame: drawn at once, not a frame callback later.
+    drag: (id, e) => move(id, pointerWorld(e, e.altKey), { now: true }),
     place: (id, e) => move(id, pointerWorld(e, false)),
     selected: (id) => {
       handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
@@ -424,7 +425,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   tInput.addEventListener('input', () => {
     const state = ctx.getState();
-    ctx.setState({ ...state, t: Number(tInput.value) });
+    ctx.setState({ ...state, t: Number(tInput.value) }, { now: true });
   });
 
   let playing = 0;
@@ -454,7 +455,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
         last = now;
         const t = Math.min(Math.max(state.t, min), max);
         const next = t + dt > max + 1e-9 ? min : Math.min(max, t + dt);
-        ctx.setState({ ...state, t: Number(next.toFixed(4)) });
+        ctx.setState({ ...state, t: Number(next.toFixed(4)) }, { now: true });
       }
       playing = requestAnimationFrame(tick);
     };

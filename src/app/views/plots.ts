@@ -133,10 +133,10 @@ function createMarkHandles(plot: SVGSVGElement, ctx: ViewContext) {
     const x = m ? new DOMPoint(clientX, 0).matrixTransform(m.inverse()).x : PAD.left;
     return range[0] + ((x - PAD.left) / (W - PAD.left - PAD.right)) * (range[1] - range[0]);
   };
-  const move = (mark: number, t: number) => {
+  const move = (mark: number, t: number, timing?: { now: boolean }) => {
     if (!moveMark) return;
     const next = moveMark(ctx.getState(), mark, t);
-    if (!ctx.lesson.validate?.(next)) ctx.setState(next);
+    if (!ctx.lesson.validate?.(next)) ctx.setState(next, timing);
   };
   plot.addEventListener('pointerdown', (e) => {
     const knob = (e.target as Element).closest<SVGGElement>('.fn-mark');
@@ -147,7 +147,7 @@ function createMarkHandles(plot: SVGSVGElement, ctx: ViewContext) {
     dragging = { mark: Number(knob.dataset.mark), pointer: e.pointerId, count: marks.length };
   });
   plot.addEventListener('pointermove', (e) => {
-    if (dragging?.pointer === e.pointerId) move(dragging.mark, toT(e.clientX));
+    if (dragging?.pointer === e.pointerId) move(dragging.mark, toT(e.clientX), { now: true });
   });
   const end = (e: PointerEvent) => {
     if (dragging?.pointer !== e.pointerId) return;

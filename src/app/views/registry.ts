@@ -6,7 +6,8 @@ import { whenQuiet } from '../quiet';
 export interface ViewContext {
   lesson: LessonDefinition;
   getState(): LessonState;
-  setState(next: LessonState): void;
+  /** `now` draws it in this task, for input that arrives once per frame (see Store.setNow). */
+  setState(next: LessonState, timing?: { now: boolean }): void;
   /** Highlights geometry entry `index` in every view (null clears). */
   highlight(index: number | null): void;
   /** Shows (or clears) a message next to the control that produced it. */
