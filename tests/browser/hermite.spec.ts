@@ -141,10 +141,25 @@ test.describe('Hermite lesson', () => {
         panels.map((p) => ({ view: (p as HTMLElement).dataset.view, top: p.getBoundingClientRect().top + scrollY, height: p.getBoundingClientRect().height, held: p.classList.contains('held'), clipped: p.scrollHeight > p.clientHeight + 1, inline: (p as HTMLElement).style.height })),
       );
     const before = await boxes();
+    // What no drag changes: each panel's heading, plot and table caption, the curve's readout line.
+    const fixedParts = () =>
+      page.locator('.views-grid > [data-view] :is(.panel-title, svg, caption)').evaluateAll((nodes) => nodes.map((n) => [n.getBoundingClientRect().left, n.getBoundingClientRect().top + scrollY]));
+    const fixedBefore = await fixedParts();
     const [x, y] = await pressHandle(page, 'p1');
     // Odd steps give fractions in the equations and matrices: content that can grow taller.
     for (let i = 1; i <= 12; i++) {
       await page.mouse.move(x + 7 * i, y - 5 * i);
+      if (i === 1) {
+        // The boxes inside a panel are held too, each laid out on its own: holding them moves nothing.
+        const heldInside = await page.locator('.views-grid > [data-view] .held').evaluateAll((nodes) => nodes.map((n) => n.className));
+        expect(heldInside.filter((c) => c.includes('tex')).length, 'formula blocks held').toBeGreaterThan(0);
+        expect(heldInside.some((c) => c.includes('point-table')) && heldInside.some((c) => c.includes('t-readout')), 'table and t readout held').toBe(true);
+        const fixedDuring = await fixedParts();
+        fixedDuring.forEach(([left, top], k) => {
+          expect(Math.abs(left! - fixedBefore[k]![0]!), `part ${k} left`).toBeLessThanOrEqual(0.5);
+          expect(Math.abs(top! - fixedBefore[k]![1]!), `part ${k} top`).toBeLessThanOrEqual(0.5);
+        });
+      }
       const during = await boxes();
       for (const [k, panel] of during.entries()) {
         expect(panel.held, `${panel.view} held`).toBe(true);
@@ -161,6 +176,7 @@ test.describe('Hermite lesson', () => {
     await page.mouse.up();
     const after = await boxes();
     expect(after.map((p) => [p.held, p.inline])).toEqual(after.map(() => [false, '']));
+    await expect(page.locator('.held, .views-grid > [data-view] > [style*="height"], .views-grid .tex[style*="height"]')).toHaveCount(0);
     expect(after.filter((p) => p.clipped).map((p) => p.view)).toEqual([]);
   });
 

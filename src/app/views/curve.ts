@@ -76,10 +76,12 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   tLabel.append(tText, tInput);
   const tReadout = el('output', { className: 't-readout', attrs: { 'data-role': 't-readout' } });
   const play = el('button', { className: 'btn', text: 'Play', attrs: { type: 'button', 'aria-pressed': 'false', 'data-role': 'play' } });
-  tRow.append(tLabel, play, tReadout);
+  tRow.append(tLabel, play);
 
   const tableWrap = el('div', { className: 'point-table' });
-  root.append(figure, tRow, tableWrap);
+  // The readout is a block of its own, not an item of the row: its text changes every drag
+  // frame, and a block directly in the panel is laid out on its own then (app/hold.ts).
+  root.append(figure, tRow, tReadout, tableWrap);
 
   let frame = frameFor([-1, 1, -1, 1]);
   let projection: [number, number] = [0, 1];
@@ -495,6 +497,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       else describeScene(scene, t);
       setText(tReadout, scene.marker ? `t = ${formatNumber(t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(t, 2)}`);
       setHidden(tRow, !scene.marker);
+      setHidden(tReadout, !scene.marker);
     },
   };
 }
