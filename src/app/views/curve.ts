@@ -10,8 +10,8 @@ import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreen
 const W = 640;
 const H = 480;
 const PAD = 24;
-/** Pointer drags snap to this grid (world units) so exact fractions stay readable; Alt drags freely. */
-const SNAP = 0.05;
+/** Pointer drags snap to a grid of 1/20 world units so exact fractions stay readable; Alt drags freely. */
+const SNAPS_PER_UNIT = 20;
 const KEY_STEP = 0.1;
 const KEY_STEP_LARGE = 1;
 /** Samples of a polynomial above degree 3 (Lagrange through many points), drawn as a polyline. */
@@ -104,7 +104,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     full[projection[1]] = world[1]!;
     ctx.setState(lesson.moveHandle(state, id, full), timing);
   };
-  const snap = (x: number, free: boolean) => (free ? Number(x.toFixed(4)) : Math.round(x / SNAP) * SNAP);
+  // Dividing by the whole number gives the double nearest the decimal (6 / 20 is 0.3), where
+  // multiplying by 0.05 gave 0.30000000000000004 to the state, links and saved files.
+  const snap = (x: number, free: boolean) => (free ? Number(x.toFixed(4)) : Math.round(x * SNAPS_PER_UNIT) / SNAPS_PER_UNIT);
   /** Where the pointer is in world units, snapped unless `free`. */
   const pointerWorld = (e: PointerEvent | MouseEvent, free: boolean): number[] => {
     const pt = viewBoxPoint(plot, e);
