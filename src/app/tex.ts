@@ -181,6 +181,7 @@ function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
 }
 
 function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
+  if (!typeset.has(el)) watchSight(el);
   el.dataset.tex = tex;
   const { shape, values, signs, marked } = valuesOf(tex);
   katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'htmlAndMathml' });
@@ -275,10 +276,43 @@ const onNextFrame = () => {
 };
 onPointerLift(typesetPostponed);
 
+/**
+ * While a pointer is down, a formula out of sight waits too, as a panel out of sight does
+ * (waiting.ts): its numbers would be laid out every frame for no one. A panel half in view
+ * has formulas out of it (Catmull-Rom's y equations at 1280×800). A waiting formula is marked
+ * busy, and catches up as it comes into view or the pointer lifts.
+ */
+const outOfSight = new WeakSet<Element>();
+let sight: IntersectionObserver | null = null;
+function watchSight(el: HTMLElement): void {
+  sight ??= new IntersectionObserver((entries) => {
+    for (const { target, isIntersecting } of entries) {
+      if (!isIntersecting) {
+        outOfSight.add(target);
+        continue;
+      }
+      outOfSight.delete(target);
+      // In the next frame's callback, within its allowance: this report comes late in a frame
+      // whose allowance may be spent.
+      if (postponed.has(target as HTMLElement)) onNextFrame();
+    }
+  });
+  sight.observe(el);
+}
+
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   postponed.delete(el);
   const last = typeset.get(el);
-  if (last?.tex === tex && last.display === display) return;
+  if (last?.tex === tex && last.display === display) {
+    el.removeAttribute('aria-busy');
+    return;
+  }
+  if (last && isPointerDown() && outOfSight.has(el)) {
+    postponed.set(el, { tex, display });
+    if (!el.hasAttribute('aria-busy')) el.setAttribute('aria-busy', 'true');
+    return;
+  }
+  el.removeAttribute('aria-busy');
   if (last?.slots && last.display === display) {
     const next = valuesOf(tex);
     const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);

@@ -33,6 +33,8 @@ test.describe('patched formulas', () => {
 
   test('a drag typesets at most one formula afresh per frame, and every formula is current once the pointer lifts', async ({ page, errors }) => {
     void errors;
+    // Tall enough for every step in sight: a formula out of sight would wait instead.
+    await page.setViewportSize({ width: 1600, height: 1400 });
     await openLesson(page, 'lagrange');
     // Count the fresh typesets (new KaTeX output in a formula block) in each animation frame.
     // A frame's callbacks get the time the frame began, and its pointer events and callbacks
@@ -79,5 +81,38 @@ test.describe('patched formulas', () => {
     await page.reload();
     await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
     expect(lifted).toEqual(await shown());
+  });
+
+  test('during a drag a formula out of sight waits, busy, and catches up in sight or on the lift', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'catmull-rom');
+    // At this size the x equations begin in view and the y equations lie below it.
+    const formulas = page.locator('[data-view="equations"] .tex');
+    const [xBlock, yBlock] = [formulas.nth(0), formulas.nth(1)];
+    const inView = (block: typeof xBlock) => block.evaluate((node) => node.getBoundingClientRect().top < innerHeight);
+    expect([await inView(xBlock), await inView(yBlock)]).toEqual([true, false]);
+    const start = [await xBlock.getAttribute('data-tex'), await yBlock.getAttribute('data-tex')];
+    // p0 sets the tangent at p1, so a row of each formula changes.
+    const [x, y] = await pressHandle(page, 'p0');
+    for (let i = 1; i <= 6; i++) await page.mouse.move(x + 9 * i, y - 7 * i);
+    await expect(xBlock).not.toHaveAttribute('data-tex', start[0]!);
+    await expect(xBlock).not.toHaveAttribute('aria-busy');
+    await expect(yBlock).toHaveAttribute('aria-busy', 'true');
+    expect(await yBlock.getAttribute('data-tex')).toBe(start[1]);
+    // Scrolled into view while the pointer is still down, it catches up.
+    await yBlock.evaluate((node) => node.scrollIntoView({ block: 'center' }));
+    await expect(yBlock).not.toHaveAttribute('aria-busy');
+    await expect(yBlock).not.toHaveAttribute('data-tex', start[1]!);
+    await page.evaluate(() => scrollTo(0, 0));
+    for (let i = 7; i <= 9; i++) await page.mouse.move(x + 9 * i, y - 7 * i);
+    await expect(yBlock).toHaveAttribute('aria-busy', 'true');
+    await page.mouse.up();
+    await expect(page.locator('[data-view] [aria-busy]')).toHaveCount(0);
+    const lifted = await formulas.evaluateAll((blocks) => blocks.map((b) => (b as HTMLElement).dataset.tex));
+    await page.waitForTimeout(400);
+    await page.reload();
+    await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
+    expect(await formulas.evaluateAll((blocks) => blocks.map((b) => (b as HTMLElement).dataset.tex))).toEqual(lifted);
   });
 });
