@@ -9,6 +9,7 @@ import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
 import { createWaiting, isBelowFold } from './waiting';
+import { present } from './model/lazy';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
 import { createView, el, keepOverflowReachable, setHidden, setText, type ViewContext, type ViewInstance } from './views/registry';
@@ -295,16 +296,17 @@ function stateFileTools(lesson: LessonDefinition, store: Store<LessonState>, sta
   return el('span', { className: 'state-file' }, save, el('label', { className: 'btn file-label' }, 'Load state', input));
 }
 
+/** Whether the model has what a view draws; a lazy part (model/lazy.ts) is not computed to find out. */
 function hasPart(model: LessonModel, view: ViewName): boolean {
   switch (view) {
-    case 'curve': return Boolean(model.scene);
-    case 'equations': return Boolean(model.system || model.equations?.length);
+    case 'curve': return present(model, 'scene');
+    case 'equations': return present(model, 'system') || Boolean(model.equations?.length);
     case 'constraint-matrix':
     case 'basis-matrix':
-    case 'coefficients': return Boolean(model.system);
-    case 'blending': return Boolean(model.blending);
-    case 'per-axis': return Boolean(model.perAxis);
-    case 'notes': return Boolean(model.badges?.length || model.notes?.length || model.table || model.warning);
+    case 'coefficients': return present(model, 'system');
+    case 'blending': return present(model, 'blending');
+    case 'per-axis': return present(model, 'perAxis');
+    case 'notes': return Boolean(model.notes?.length || model.table || model.warning) || (present(model, 'badges') && Boolean(model.badges?.length));
   }
 }
 

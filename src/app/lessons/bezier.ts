@@ -18,6 +18,7 @@ import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { markerAt, segmentCoefficients, systemModel } from '../model/cubic';
 import { plotReadings } from '../model/readings';
+import { lazy } from '../model/lazy';
 import { fitBounds } from '../model/scene';
 import type { Badge, BlendingModel, CurveShape, Handle, Overlay } from '../model/types';
 
@@ -35,8 +36,7 @@ function curvePoints(points: readonly number[][], count = SAMPLES): number[][] {
   return Array.from({ length: count }, (_, i) => bezierPoint(points, i / (count - 1)));
 }
 
-/** Bernstein blending functions B(i, n), exact, for any degree. */
-/** The exact polynomials depend on the degree alone: built once per degree, not on every drag frame. */
+/** Bernstein blending functions B(i, n), exact, for any degree. The exact polynomials depend on the degree alone: built once per degree, not on every drag frame. */
 const bernsteinFunctions = new Map<number, BlendingModel['functions']>();
 
 function bernsteinBlending(n: number, t: number): BlendingModel {
@@ -83,67 +83,73 @@ export const bezier = defineLesson({
     const n = pts.length - 1;
     const isCubic = n === 3;
     const handles: Handle[] = pts.map((p, i) => ({ id: `p${i}`, label: `p${i}`, position: p, color: n === 3 ? i : i % 4, kind: 'point', row: i }));
-    const samples = curvePoints(pts);
-    const hull = convexHull(pts);
+    // A cubic is drawn from its coefficients: its samples serve only the window and the badges, which may go unread.
+    let sampled: number[][] | null = null;
+    const samples = () => (sampled ??= curvePoints(pts));
     const levels = deCasteljau(pts, state.t);
     const overlays: Overlay[] = [
       { kind: 'control', points: pts },
     ];
-    if (state.options.showHull) overlays.push({ kind: 'hull', points: hull, closed: true });
+    if (state.options.showHull) overlays.push({ kind: 'hull', points: convexHull(pts), closed: true });
     if (state.options.showConstruction) levels.slice(1, -1).forEach((level) => overlays.push({ kind: 'construction', points: level }));
 
     const shapes: CurveShape[] = [
-      isCubic ? { id: 'curve', segments: [segmentCoefficients('bezier', pts)], role: 'main' } : { id: 'curve', polyline: samples, role: 'main' },
+      isCubic ? { id: 'curve', segments: [segmentCoefficients('bezier', pts)], role: 'main' } : { id: 'curve', polyline: samples(), role: 'main' },
     ];
     const transform = TRANSFORMS[String(state.options.transform)] ?? TRANSFORMS.none!;
     let affineGap = 0;
-    const extent = [...pts, ...samples];
+    const mappedPoints: number[][] = [];
     if (state.options.transform !== 'none') {
       const mapped = pts.map((p) => applyAffine(transform.map, p));
       const ofMapped = curvePoints(mapped);
-      const mappedCurve = samples.map((p) => applyAffine(transform.map, p));
+      const mappedCurve = samples().map((p) => applyAffine(transform.map, p));
       affineGap = Math.max(...ofMapped.map((p, i) => norm(subPoint(p, mappedCurve[i]!))));
       shapes.push({ id: 'mapped-curve', polyline: mappedCurve, role: 'ghost' }, { id: 'curve-of-mapped', polyline: ofMapped, role: 'alt' });
       overlays.push({ kind: 'control', points: mapped, color: 3 });
-      extent.push(...mapped);
+      mappedPoints.push(...mapped);
     }
 
-    const velocity0 = bezierDerivative(pts)[0]!;
-    const chord0 = subPoint(pts[1]!, pts[0]!);
-    const cross = velocity0[0]! * chord0[1]! - velocity0[1]! * chord0[0]!;
-    const outside = samples.filter((p) => !insideConvex(hull, p, 1e-9)).length;
-    const start = samples[0]!;
-    const end = samples[samples.length - 1]!;
-    const badges: Badge[] = [
-      { label: 'Starts at p0', on: norm(subPoint(start, pts[0]!)) < 1e-9, detail: `B(0) = (${start.map((x) => formatNumber(x)).join(', ')})` },
-      { label: `Ends at p${n}`, on: norm(subPoint(end, pts[n]!)) < 1e-9, detail: `B(1) = (${end.map((x) => formatNumber(x)).join(', ')})` },
-      { label: 'Tangent along p0p1', on: Math.abs(cross) < 1e-9, detail: `B′(0) = ${n}(p1 − p0) = (${velocity0.map((x) => formatNumber(x)).join(', ')})` },
-      { label: 'Inside the convex hull', on: outside === 0, detail: `${SAMPLES - outside} of ${SAMPLES} samples inside` },
-    ];
-    if (state.options.transform !== 'none') {
-      badges.push({ label: 'Affine invariance', on: affineGap < 1e-9, detail: `curve of mapped points vs mapped curve: largest gap ${formatNumber(affineGap, 12)}` });
-    }
+    const badges = (): Badge[] => {
+      const hull = convexHull(pts);
+      const velocity0 = bezierDerivative(pts)[0]!;
+      const chord0 = subPoint(pts[1]!, pts[0]!);
+      const cross = velocity0[0]! * chord0[1]! - velocity0[1]! * chord0[0]!;
+      const outside = samples().filter((p) => !insideConvex(hull, p, 1e-9)).length;
+      const start = samples()[0]!;
+      const end = samples()[samples().length - 1]!;
+      return [
+        { label: 'Starts at p0', on: norm(subPoint(start, pts[0]!)) < 1e-9, detail: `B(0) = (${start.map((x) => formatNumber(x)).join(', ')})` },
+        { label: `Ends at p${n}`, on: norm(subPoint(end, pts[n]!)) < 1e-9, detail: `B(1) = (${end.map((x) => formatNumber(x)).join(', ')})` },
+        { label: 'Tangent along p0p1', on: Math.abs(cross) < 1e-9, detail: `B′(0) = ${n}(p1 − p0) = (${velocity0.map((x) => formatNumber(x)).join(', ')})` },
+        { label: 'Inside the convex hull', on: outside === 0, detail: `${SAMPLES - outside} of ${SAMPLES} samples inside` },
+        ...(state.options.transform !== 'none' ? [{ label: 'Affine invariance', on: affineGap < 1e-9, detail: `curve of mapped points vs mapped curve: largest gap ${formatNumber(affineGap, 12)}` }] : []),
+      ];
+    };
     const point = levels[levels.length - 1]![0]!;
     const marker = isCubic ? markerAt(segmentCoefficients('bezier', pts), state.t) : { point, tangent: bernsteinTangent(pts, state.t) };
 
-    return {
-      scene: {
+    const scene = lazy(
+      {
         shapes,
         handles,
         overlays,
         marker: { ...marker, label: 'B(t)' },
-        bounds: fitBounds(extent),
         readouts: [`degree ${n} (${n + 1} control points)`, ...(state.options.showConstruction ? [`de Casteljau: ${levels.length - 1} rounds of interpolation at t = ${formatNumber(state.t)}`] : [])],
       },
-      ...(isCubic ? { system: systemModel('bezier', pts) } : {}),
-      blending: bernsteinBlending(n, state.t),
-      badges,
-      notes: [
-        'Raising the degree adds a control point without changing the curve: each new point is a blend of two old ones.',
-        isCubic ? 'The basis matrix is the Hermite one fed with P(0) = p0, P(1) = p3, P′(0) = 3(p1 − p0), P′(1) = 3(p3 − p2).' : 'The matrix views apply to the cubic (4 points); press Reset to return to it.',
-        state.options.transform === 'none' ? 'Choose an affine map to compare the curve of the mapped points with the mapped curve.' : `Dashed grey: the original curve mapped point by point. Purple: the curve of the mapped control points. They coincide (${transform.label}).`,
-      ],
-    };
+      { bounds: () => fitBounds([...pts, ...samples(), ...mappedPoints]) },
+    );
+    return lazy(
+      {
+        scene,
+        ...(isCubic ? { system: systemModel('bezier', pts) } : {}),
+        notes: [
+          'Raising the degree adds a control point without changing the curve: each new point is a blend of two old ones.',
+          isCubic ? 'The basis matrix is the Hermite one fed with P(0) = p0, P(1) = p3, P′(0) = 3(p1 − p0), P′(1) = 3(p3 − p2).' : 'The matrix views apply to the cubic (4 points); press Reset to return to it.',
+          state.options.transform === 'none' ? 'Choose an affine map to compare the curve of the mapped points with the mapped curve.' : `Dashed grey: the original curve mapped point by point. Purple: the curve of the mapped control points. They coincide (${transform.label}).`,
+        ],
+      },
+      { blending: () => bernsteinBlending(n, state.t), badges },
+    );
   },
 });
 

@@ -2,6 +2,7 @@ import { continuityAtJoin } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { blendingModel, markerAt, systemModel } from '../model/cubic';
+import { lazy } from '../model/lazy';
 import { curveSamples, fitBounds } from '../model/scene';
 import { locate, windowedSegments } from '../model/spline';
 import type { Badge, Handle, Overlay } from '../model/types';
@@ -80,34 +81,39 @@ export const catmullRom = defineLesson({
           return { kind: 'vector', points: [p, p.map((x, k) => x + tangent[k]!)], label: `τ(p${i + 1} − p${i - 1})` };
         })
       : [];
-    const badges: Badge[] = segments.slice(1).map((s, i) => {
-      const join = continuityAtJoin(segments[i]!.coefficients, s.coefficients);
-      return {
-        label: `Join at p${i + 1}`,
-        on: join.C >= 1,
-        detail: `C${join.C < 0 ? '—' : join.C}, G${join.G < 0 ? '—' : join.G}${join.C >= 1 ? '' : `: tangents differ by ${join.differences[1]!.map((d) => formatNumber(d)).join(', ')}`}`,
-      };
-    });
-    return {
-      scene: {
+    const badges = (): Badge[] =>
+      segments.slice(1).map((s, i) => {
+        const join = continuityAtJoin(segments[i]!.coefficients, s.coefficients);
+        return {
+          label: `Join at p${i + 1}`,
+          on: join.C >= 1,
+          detail: `C${join.C < 0 ? '—' : join.C}, G${join.G < 0 ? '—' : join.G}${join.C >= 1 ? '' : `: tangents differ by ${join.differences[1]!.map((d) => formatNumber(d)).join(', ')}`}`,
+        };
+      });
+    const scene = lazy(
+      {
         shapes: [
-          { id: 'spline', segments: segments.map((s) => s.coefficients), role: 'main' },
-          { id: 'selected', segments: [segment.coefficients], role: 'highlight' },
+          { id: 'spline', segments: segments.map((s) => s.coefficients), role: 'main' as const },
+          { id: 'selected', segments: [segment.coefficients], role: 'highlight' as const },
         ],
         handles,
         overlays,
         marker: { ...marker, label: 'P(t)' },
-        bounds: fitBounds([...state.points, ...curveSamples(segments.map((s) => s.coefficients))]),
-        tRange: [0, segments.length],
+        tRange: [0, segments.length] as [number, number],
         readouts: [`Segment ${chosen}: p${chosen} → p${chosen + 1}, geometry [p${segment.window.join(', p')}]`, `τ = ${formatNumber(tension)}`],
       },
-      system: systemModel('catmull-rom', segment.geometry, tension),
-      blending: blendingModel('catmull-rom', t, tension),
-      badges,
-      notes: [
-        `Every join is C¹ because both segments use the same tangent τ(p(i+1) − p(i−1)) there.`,
-        tension === 0 ? 'With τ = 0 every tangent is zero: the curve stops dead at each point (still C¹, but only because both sides are zero).' : `Larger τ means longer tangents and rounder, looser curves; smaller τ pulls the curve tight to the chords.`,
-      ],
-    };
+      { bounds: () => fitBounds([...state.points, ...curveSamples(segments.map((s) => s.coefficients))]) },
+    );
+    return lazy(
+      {
+        scene,
+        system: systemModel('catmull-rom', segment.geometry, tension),
+        notes: [
+          `Every join is C¹ because both segments use the same tangent τ(p(i+1) − p(i−1)) there.`,
+          tension === 0 ? 'With τ = 0 every tangent is zero: the curve stops dead at each point (still C¹, but only because both sides are zero).' : `Larger τ means longer tangents and rounder, looser curves; smaller τ pulls the curve tight to the chords.`,
+        ],
+      },
+      { blending: () => blendingModel('catmull-rom', t, tension), badges },
+    );
   },
 });

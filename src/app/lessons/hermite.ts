@@ -1,5 +1,6 @@
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { blendingModel, markerAt, segmentCoefficients, systemModel } from '../model/cubic';
+import { lazy } from '../model/lazy';
 import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
 import type { Handle } from '../model/types';
 
@@ -58,17 +59,16 @@ export const hermite = defineLesson({
     const segment = segmentCoefficients('hermite', state.points);
     const handles = hermiteHandles(state.points);
     const marker = markerAt(segment, state.t);
-    return {
-      scene: {
-        shapes: [{ id: 'curve', segments: [segment], role: 'main' }],
-        handles,
-        overlays: [],
-        marker: { ...marker, label: 'P(t)' },
-        bounds: fitBounds([...handles.map((h) => h.position), ...curveSamples([segment])]),
+    const scene = lazy(
+      { shapes: [{ id: 'curve', segments: [segment], role: 'main' as const }], handles, overlays: [], marker: { ...marker, label: 'P(t)' } },
+      { bounds: () => fitBounds([...handles.map((h) => h.position), ...curveSamples([segment])]) },
+    );
+    return lazy(
+      { scene, system: systemModel('hermite', state.points) },
+      {
+        blending: () => blendingModel('hermite', state.t, undefined, ['P_1', 'P_2', 'P_3', 'P_4']),
+        perAxis: () => perAxisModel([segment], state.t),
       },
-      system: systemModel('hermite', state.points),
-      blending: blendingModel('hermite', state.t, undefined, ['P_1', 'P_2', 'P_3', 'P_4']),
-      perAxis: perAxisModel([segment], state.t),
-    };
+    );
   },
 });

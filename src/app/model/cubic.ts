@@ -21,6 +21,7 @@ import {
   cubicFamily,
 } from '../../core';
 import { AXIS_NAMES, formatExact } from '../format';
+import { lazy } from './lazy';
 import { plotReadings } from './readings';
 import type { BlendingModel, DerivationStep, SystemModel } from './types';
 
@@ -124,10 +125,7 @@ export function systemModel(
   });
   // Exact coefficients cost a drag frame a few hundred microseconds: solved on first read, so
   // a page without the maths views (a curve-only embed) never pays for them.
-  let axes: SystemModel['axes'] | undefined;
-  const model = { ...invariantSystem(kind, tension) } as SystemModel;
-  Object.defineProperty(model, 'axes', { enumerable: true, get: () => (axes ??= solveAxes()) });
-  return model;
+  return lazy({ ...invariantSystem(kind, tension) }, { axes: solveAxes });
 }
 
 /** Blending functions depend on the family alone: built once per family, tension and labels. */
