@@ -38,9 +38,17 @@ const BUDGET = { lessonMsPerMove: 1.5, embedMsPerMove: 0.5, kb: 250, requests: 1
 const HEAVIEST = ['hermite', 'catmull-rom', 'bezier'];
 
 const LESSONS = ['drawing', 'representations', 'degree', 'lagrange', 'hermite', 'continuity', 'catmull-rom', 'bezier', 'bspline', 'compare'];
+/**
+ * A laptop, and a classroom projector. Maths out of sight waits during a drag, so at 1280×800
+ * part of a lesson's maths costs nothing; at 1920×1080 more of it is in sight and follows the
+ * drag. The heaviest lessons are measured at both, and each size has to meet the budget.
+ */
+const LAPTOP = { width: 1280, height: 800 };
+const PROJECTOR = { width: 1920, height: 1080 };
 const pages = [
-  ...LESSONS.map((id) => ({ name: id, lesson: id, path: `index.html#/${id}`, kind: 'lesson' })),
-  { name: 'embed bezier curve', lesson: 'bezier', path: 'embed.html#/bezier?views=curve', kind: 'embed' },
+  ...LESSONS.map((id) => ({ name: id, lesson: id, path: `index.html#/${id}`, kind: 'lesson', viewport: LAPTOP })),
+  ...HEAVIEST.map((id) => ({ name: `${id} @1920`, lesson: id, path: `index.html#/${id}`, kind: 'lesson', viewport: PROJECTOR })),
+  { name: 'embed bezier curve', lesson: 'bezier', path: 'embed.html#/bezier?views=curve', kind: 'embed', viewport: LAPTOP },
 ].filter((p) => !only || only.includes(p.name) || only.includes(p.lesson));
 
 const chromiumArgs = [
@@ -153,7 +161,7 @@ function dragPath(x0, y0, moves) {
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 async function measureLoad(page) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const context = await browser.newContext({ viewport: page.viewport });
   const tab = await context.newPage();
   const errors = [];
   tab.on('pageerror', (e) => errors.push(e.message));
@@ -205,7 +213,7 @@ async function measureDrag(tab, cdp, path) {
 }
 
 async function measureBlank() {
-  const tab = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const tab = await browser.newPage({ viewport: LAPTOP });
   await tab.goto(`${base}blank.html`);
   const cdp = await tab.context().newCDPSession(tab);
   await cdp.send('Performance.enable');
@@ -307,8 +315,8 @@ try {
     console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
 
-  const heavy = results.filter((r) => HEAVIEST.includes(r.name)).sort((a, b) => b.work - a.work)[0];
-  if (heavy) console.log(`\nHeaviest of ${HEAVIEST.join(', ')}: ${heavy.name}, ${fmt(heavy.work)} ms/move (${fmt(atCpu(heavy))} at cpu).`);
+  const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
+  if (heavy) console.log(`\nHeaviest of ${HEAVIEST.join(', ')} at either size: ${heavy.name}, ${fmt(heavy.work)} ms/move (${fmt(atCpu(heavy))} at cpu).`);
   console.log(`The empty page is the floor: the browser's own cost of a pointer move (task ${fmt(empty.task)} ms), reported, not budgeted.`);
 
   console.log('\nBudgets');
@@ -321,7 +329,7 @@ try {
     if (r.kind === 'embed') {
       check(`${r.name} page work`, r.work <= BUDGET.embedMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.embedMsPerMove} (Primer ${PRIMER.msPerMove}: ratio ${fmt(r.work / PRIMER.msPerMove)}×)`);
     } else {
-      const tag = HEAVIEST.includes(r.name) ? ' (heaviest)' : '';
+      const tag = HEAVIEST.includes(r.lesson) ? ' (heaviest)' : '';
       check(`${r.name}${tag} page work`, r.work <= BUDGET.lessonMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.lessonMsPerMove} (ratio to Primer ${fmt(r.work / PRIMER.msPerMove)}×)`);
     }
     check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
