@@ -303,16 +303,14 @@ function watchSight(el: HTMLElement): void {
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   postponed.delete(el);
   const last = typeset.get(el);
-  if (last?.tex === tex && last.display === display) {
-    el.removeAttribute('aria-busy');
-    return;
-  }
-  if (last && isPointerDown() && outOfSight.has(el)) {
+  const shown = last?.tex === tex && last.display === display;
+  if (last && !shown && isPointerDown() && outOfSight.has(el)) {
     postponed.set(el, { tex, display });
     if (!el.hasAttribute('aria-busy')) el.setAttribute('aria-busy', 'true');
     return;
   }
   el.removeAttribute('aria-busy');
+  if (shown) return;
   if (last?.slots && last.display === display) {
     const next = valuesOf(tex);
     const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);

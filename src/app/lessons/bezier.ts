@@ -18,7 +18,7 @@ import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { markerAt, segmentCoefficients, systemModel } from '../model/cubic';
 import { plotReadings } from '../model/readings';
-import { lazy } from '../model/lazy';
+import { lazy, once } from '../model/lazy';
 import { fitBounds } from '../model/scene';
 import type { Badge, BlendingModel, CurveShape, Handle, Overlay } from '../model/types';
 
@@ -84,8 +84,7 @@ export const bezier = defineLesson({
     const isCubic = n === 3;
     const handles: Handle[] = pts.map((p, i) => ({ id: `p${i}`, label: `p${i}`, position: p, color: n === 3 ? i : i % 4, kind: 'point', row: i }));
     // A cubic is drawn from its coefficients: its samples serve only the window and the badges, which may go unread.
-    let sampled: number[][] | null = null;
-    const samples = () => (sampled ??= curvePoints(pts));
+    const samples = once(() => curvePoints(pts));
     const levels = deCasteljau(pts, state.t);
     const overlays: Overlay[] = [
       { kind: 'control', points: pts },

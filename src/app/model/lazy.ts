@@ -6,10 +6,15 @@
  */
 export function lazy<T extends object, P extends object>(eager: T, parts: { [K in keyof P]: () => P[K] }): T & P {
   for (const key of Object.keys(parts) as (keyof P & string)[]) {
-    let computed: { value: P[typeof key] } | null = null;
-    Object.defineProperty(eager, key, { enumerable: true, configurable: true, get: () => (computed ??= { value: parts[key]() }).value });
+    Object.defineProperty(eager, key, { enumerable: true, configurable: true, get: once(parts[key]) });
   }
   return eager as T & P;
+}
+
+/** `compute`, run on the first call only; later calls return its first result. */
+export function once<V>(compute: () => V): () => V {
+  let computed: { value: V } | null = null;
+  return () => (computed ??= { value: compute() }).value;
 }
 
 /** Whether `model` has a part `key`, without computing a lazy one. */
