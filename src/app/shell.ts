@@ -9,6 +9,7 @@ import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
 import { createWaiting, isBelowFold } from './waiting';
+import { drawFirstScreen } from './tex';
 import { present } from './model/lazy';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
@@ -222,14 +223,18 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     });
     const dragging = isPointerDown();
     if (dragging) sizes.hold(shown.map(({ panel }) => panel));
-    // The first screen is typeset at once; what lies below it waits for the next tasks. The
+    // The first screen is typeset at once; what lies below it waits for the next tasks: the
+    // panels below it, and the formulas below it in a panel that reaches past it (tex.ts). The
     // first view shown is on it: asking the layout about it would only lay out empty panels.
     let belowFold = false;
-    shown.forEach((entry, i) => {
-      if (first && i > 0) belowFold ||= isBelowFold(entry.panel);
-      if (first ? belowFold : dragging && waiting.isOffscreen(entry.panel)) waiting.wait(entry);
-      else waiting.show(entry);
-    });
+    const draw = () =>
+      shown.forEach((entry, i) => {
+        if (first && i > 0) belowFold ||= isBelowFold(entry.panel);
+        if (first ? belowFold : dragging && waiting.isOffscreen(entry.panel)) waiting.wait(entry);
+        else waiting.show(entry);
+      });
+    if (first) drawFirstScreen(draw);
+    else draw();
     waiting.drain();
     checkOverflow();
     if (options.persist !== false) saveState(lesson.id, state);

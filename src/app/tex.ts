@@ -300,16 +300,74 @@ function watchSight(el: HTMLElement): void {
   sight.observe(el);
 }
 
+/**
+ * The first screen is typeset at once, and what lies below it waits for the tasks after it, as
+ * the panels below it do (waiting.ts). In a panel that reaches below the screen, a display
+ * formula whose top is below the screen's bottom waits, and so does every formula after it in
+ * that panel (a view draws from the top down). Only display formulas are asked, each once:
+ * asking is a layout. A waiting formula and its panel carry aria-busy until it is typeset.
+ */
+let firstScreen: { belowIn: Set<Element> } | null = null;
+/** Formulas left below the first screen, with their panel. */
+const belowScreen = new Map<HTMLElement, Element>();
+let drainTimer: ReturnType<typeof setTimeout> | undefined;
+function drainOne(): void {
+  drainTimer = undefined;
+  if (isPointerDown()) return;
+  const next = [...belowScreen.keys()].find((el) => postponed.has(el));
+  if (!next) return;
+  const { tex, display } = postponed.get(next)!;
+  renderTeX(next, tex, display);
+  if (belowScreen.size) drainTimer = setTimeout(drainOne, 0);
+}
+
+/** Runs `draw` (a lesson's first render); the formulas it leaves below the screen are typeset one per task afterwards. */
+export function drawFirstScreen(draw: () => void): void {
+  firstScreen = { belowIn: new Set() };
+  try {
+    draw();
+  } finally {
+    firstScreen = null;
+  }
+  if (belowScreen.size && drainTimer === undefined) drainTimer = setTimeout(drainOne, 0);
+}
+
+/** Whether a formula of the first render waits below the screen (see drawFirstScreen); marks it so. */
+function waitsBelowFirstScreen(el: HTMLElement, display: boolean): boolean {
+  const panel = el.closest('[data-view]') ?? document.body;
+  if (!firstScreen!.belowIn.has(panel)) {
+    if (!display || el.getBoundingClientRect().top < window.innerHeight) return false;
+    firstScreen!.belowIn.add(panel);
+  }
+  belowScreen.set(el, panel);
+  el.setAttribute('aria-busy', 'true');
+  panel.setAttribute('aria-busy', 'true');
+  return true;
+}
+
+/** The formula shows its TeX (or is about to, in this call): neither it nor a panel waiting only for it is busy. */
+function markCurrent(el: HTMLElement): void {
+  el.removeAttribute('aria-busy');
+  const panel = belowScreen.get(el);
+  if (!panel) return;
+  belowScreen.delete(el);
+  if (![...belowScreen.values()].includes(panel)) panel.removeAttribute('aria-busy');
+}
+
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   postponed.delete(el);
   const last = typeset.get(el);
+  if (firstScreen && !last && waitsBelowFirstScreen(el, display)) {
+    postponed.set(el, { tex, display });
+    return;
+  }
   const shown = last?.tex === tex && last.display === display;
   if (last && !shown && isPointerDown() && outOfSight.has(el)) {
     postponed.set(el, { tex, display });
     if (!el.hasAttribute('aria-busy')) el.setAttribute('aria-busy', 'true');
     return;
   }
-  el.removeAttribute('aria-busy');
+  markCurrent(el);
   if (shown) return;
   if (last?.slots && last.display === display) {
     const next = valuesOf(tex);

@@ -115,7 +115,8 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', arg
  * Injected before any page script. "Interactive" is the first animation frame after the curve
  * view's first handle exists. The shell typesets every view of the first screen in that same
  * task (the store's first flush); the bench checks that every panel in the viewport has content
- * at that moment. Panels below the first screen carry aria-busy and are typeset in the next
+ * at that moment, and that every formula block on the screen is typeset. Panels below the
+ * first screen (and formulas below it in a panel reaching past it) carry aria-busy and are typeset in the next
  * tasks, one view each: "complete" is when the last one is, and "longest task" is the longest
  * main-thread task between interactive and complete (a drag started then waits at most that).
  */
@@ -129,6 +130,8 @@ function watchInteractive() {
     const inView = (p) => { const r = p.getBoundingClientRect(); return r.bottom > 0 && r.top < innerHeight; };
     const panels = [...document.querySelectorAll('[data-view]')].filter((p) => !p.hidden && inView(p));
     const empty = panels.filter((p) => p.childElementCount <= 1 || (p.textContent ?? '').trim().length === 0 && !p.querySelector('svg path[d]')).map((p) => p.dataset.view);
+    // A panel reaching below the screen typesets only the formulas on it: each of those must be there.
+    for (const p of panels) for (const f of p.querySelectorAll('.tex')) if (inView(f) && !f.querySelector('.katex')) empty.push(`a formula of ${p.dataset.view}`);
     requestAnimationFrame(() => {
       const ms = performance.now();
       window.__interactive = { ms, empty };

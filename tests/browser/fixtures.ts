@@ -25,6 +25,45 @@ export async function openLesson(page: Page, id: string): Promise<void> {
   await expect(page.locator('[data-view][aria-busy]')).toHaveCount(0);
 }
 
+export interface FirstFramePanel {
+  view: string;
+  inView: boolean;
+  busy: boolean;
+  katex: number;
+  /** Each formula block in the panel: whether its top is on the screen, whether it waits, whether it has maths. */
+  formulas: { inView: boolean; busy: boolean; typeset: boolean }[];
+}
+
+/**
+ * Opens lesson `id` in a new document and records what its first frame with a draggable point
+ * shows, as a person would see it.
+ */
+export async function firstFrame(page: Page, id: string): Promise<FirstFramePanel[]> {
+  await page.goto('./');
+  await page.evaluate(() => localStorage.clear());
+  await page.addInitScript(() => {
+    const observer = new MutationObserver(() => {
+      if (!document.querySelector('[data-view="curve"] .handle')) return;
+      observer.disconnect();
+      requestAnimationFrame(() => {
+        const onScreen = (e: Element) => e.getBoundingClientRect().top < innerHeight;
+        (window as unknown as { firstFrame: unknown }).firstFrame = [...document.querySelectorAll<HTMLElement>('[data-view]')].map((p) => ({
+          view: p.dataset.view,
+          inView: onScreen(p),
+          busy: p.getAttribute('aria-busy') === 'true',
+          katex: p.querySelectorAll('.katex').length,
+          formulas: [...p.querySelectorAll('div.tex')].map((f) => ({ inView: onScreen(f), busy: f.getAttribute('aria-busy') === 'true', typeset: f.querySelector('.katex') !== null })),
+        }));
+      });
+    });
+    observer.observe(document, { childList: true, subtree: true });
+  });
+  // A new document (a hash change alone would reuse the page without the script above).
+  await page.goto('about:blank');
+  await page.goto(`./#/${id}`);
+  return page.waitForFunction(() => (window as unknown as { firstFrame?: unknown }).firstFrame).then((h) => h.jsonValue() as Promise<FirstFramePanel[]>);
+}
+
 /** The exact coefficient strings the coefficients view shows, per axis: { x: [a,b,c,d], … }. */
 export async function shownCoefficients(page: Page): Promise<Record<string, string[]>> {
   return page.locator('[data-view="coefficients"] td[data-axis]').evaluateAll((cells) => {

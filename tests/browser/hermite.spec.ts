@@ -1,5 +1,5 @@
 import { cubicCoefficientsExact } from '../../src/core';
-import { dragHandle, expect, openLesson, pressHandle, shownCoefficients, test } from './fixtures';
+import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, test } from './fixtures';
 
 const COEFFICIENT_AXES = ['x', 'y'] as const;
 
@@ -97,28 +97,7 @@ test.describe('Hermite lesson', () => {
   test('the first screen is drawn at once, the panels below it just after (aria-busy until then)', async ({ page, errors }) => {
     void errors;
     await page.setViewportSize({ width: 1280, height: 800 });
-    await page.goto('./');
-    await page.evaluate(() => localStorage.clear());
-    // What the page shows in its first frame with a draggable point, as a person would see it.
-    await page.addInitScript(() => {
-      const observer = new MutationObserver(() => {
-        if (!document.querySelector('[data-view="curve"] .handle')) return;
-        observer.disconnect();
-        requestAnimationFrame(() => {
-          (window as unknown as { firstFrame: unknown }).firstFrame = [...document.querySelectorAll<HTMLElement>('[data-view]')].map((p) => ({
-            view: p.dataset.view,
-            inView: p.getBoundingClientRect().top < innerHeight,
-            busy: p.getAttribute('aria-busy') === 'true',
-            katex: p.querySelectorAll('.katex').length,
-          }));
-        });
-      });
-      observer.observe(document, { childList: true, subtree: true });
-    });
-    // A new document (a hash change alone would reuse the page without the script above).
-    await page.goto('about:blank');
-    await page.goto('./#/hermite');
-    const first = await page.waitForFunction(() => (window as unknown as { firstFrame?: unknown }).firstFrame).then((h) => h.jsonValue() as Promise<{ view: string; inView: boolean; busy: boolean; katex: number }[]>);
+    const first = await firstFrame(page, 'hermite');
     const inView = first.filter((p) => p.inView);
     const below = first.filter((p) => !p.inView);
     // The premise at this size: the curve and the equations are in view, the matrices below.

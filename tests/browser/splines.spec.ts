@@ -1,6 +1,6 @@
 // Catmull-Rom, Bézier, continuity and Lagrange lessons, driven as a student would.
 import { cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
-import { dragHandle, expect, openLesson, shownCoefficients, tableText, test } from './fixtures';
+import { dragHandle, expect, firstFrame, openLesson, shownCoefficients, tableText, test } from './fixtures';
 import type { Page } from '@playwright/test';
 
 const badge = (page: Page, label: string) => page.locator(`[data-badge="${label}"]`);
@@ -23,6 +23,25 @@ test.describe('Catmull-Rom lesson', () => {
     await dragHandle(page, 'p2', 40, 60);
     await expectSegmentMatchesCore(page, 1);
     for (const join of [1, 2, 3, 4]) await expect(badge(page, `Join at p${join}`)).toHaveAttribute('data-on', 'true');
+  });
+
+  test('a panel reaching below the first screen typesets the formulas on it at once, the rest just after', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    const first = await firstFrame(page, 'catmull-rom');
+    const equations = first.find((p) => p.view === 'equations')!;
+    // The premise at this size: the x equations begin on the screen, the y equations below it.
+    expect(equations.inView).toBe(true);
+    expect(equations.formulas.map((f) => f.inView)).toEqual([true, false]);
+    // On the screen it is typeset; below, it waits and says so, and so does its panel.
+    expect(equations.formulas.map((f) => [f.typeset, f.busy])).toEqual([[true, false], [false, true]]);
+    expect(equations.busy).toBe(true);
+    // Just after, everything is typeset, nothing is busy, and the y equations are this segment's.
+    await expect(page.locator('[data-view][aria-busy], [data-view] [aria-busy]')).toHaveCount(0);
+    const y = page.locator('[data-view="equations"] .tex').nth(1);
+    await expect(y.locator('.katex')).toHaveCount(1);
+    await expect(y).toHaveAttribute('data-tex', /Y\(0\)/);
+    await expect(page.locator('[data-view="equations"] .tex').first()).toHaveAttribute('data-tex', /X\(0\)/);
   });
 
   test('tension and segment controls change the system shown', async ({ page, errors }) => {
