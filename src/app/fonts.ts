@@ -10,6 +10,7 @@
  * <link rel=preload crossorigin> fails, and needs no CSP allowance.
  */
 import { beforeFirstFormula } from './tex';
+import { bytesOf } from './base64';
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?inline';
 import mathItalic from 'katex/dist/fonts/KaTeX_Math-Italic.woff2?inline';
 import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?inline';
@@ -25,9 +26,7 @@ const FACES: [family: string, dataUrl: string, descriptors: FontFaceDescriptors]
 function registerFirstFonts(): void {
   if (typeof FontFace === 'undefined' || typeof document === 'undefined' || !document.fonts) return;
   for (const [family, dataUrl, descriptors] of FACES) {
-    const binary = atob(dataUrl.slice(dataUrl.indexOf(',') + 1));
-    const bytes = new Uint8Array(binary.length);
-    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+    const bytes = bytesOf(dataUrl.slice(dataUrl.indexOf(',') + 1));
     document.fonts.add(new FontFace(family, bytes, { ...descriptors, display: 'block' }));
   }
 }
