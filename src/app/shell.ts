@@ -9,7 +9,7 @@ import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
 import { createWaiting, isBelowFold } from './waiting';
-import { drawFirstScreen } from './tex';
+import { drawFirstScreen, typesetInSteps } from './tex';
 import { present } from './model/lazy';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
@@ -194,7 +194,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       if (good && !entry.panel.hidden) entry.view.update(good.model, good.state);
     },
   }));
-  const waiting = createWaiting(waitingViews);
+  const waiting = createWaiting(waitingViews, typesetInSteps);
   const sizes = createSizeHold();
   const stopListening = onPointerLift(() => {
     sizes.release();

@@ -301,64 +301,94 @@ function watchSight(el: HTMLElement): void {
 }
 
 /**
- * The first screen is typeset at once, and what lies below it waits for the tasks after it, as
- * the panels below it do (waiting.ts). In a panel that reaches below the screen, a display
- * formula whose top is below the screen's bottom waits, and so does every formula after it in
- * that panel (a view draws from the top down). Only display formulas are asked, each once:
- * asking is a layout. A waiting formula and its panel carry aria-busy until it is typeset.
+ * Opening a lesson, work waits for the tasks after the first screen so the page answers a drag
+ * or a key between them (as waiting.ts does for whole panels):
+ * - the first screen is typeset at once. In a panel that reaches below the screen, a display
+ *   formula whose top is below the screen's bottom waits, and so does every formula after it in
+ *   that panel (a view draws from the top down). Only display formulas are asked, each once:
+ *   asking is a layout;
+ * - a panel brought up after it typesets formulas afresh for SLICE_MS at most (and at least
+ *   one), and the rest in the tasks after it: a panel of three large formulas was one task of
+ *   150 ms, which a drag started then had to wait out.
+ * A waiting formula and its panel carry aria-busy until it is typeset.
  */
-let firstScreen: { belowIn: Set<Element> } | null = null;
-/** Formulas left below the first screen, with their panel. */
-const belowScreen = new Map<HTMLElement, Element>();
+interface Scope {
+  /** Formulas below the screen wait (the first screen). */
+  fold: boolean;
+  /** Panels with a formula below the screen. */
+  belowIn: Set<Element>;
+  /** Until when fresh typesets go ahead; after it they wait (panels brought up later). */
+  until: number;
+}
+/** How long a task spends on fresh typesets when it may wait: short enough that a drag starting meanwhile is not held up. */
+const SLICE_MS = 8;
+let scope: Scope | null = null;
+/** Formulas waiting for a later task, with their panel. */
+const queued = new Map<HTMLElement, Element>();
 let drainTimer: ReturnType<typeof setTimeout> | undefined;
-function drainOne(): void {
+function drain(): void {
   drainTimer = undefined;
   if (isPointerDown()) return;
-  const next = [...belowScreen.keys()].find((el) => postponed.has(el));
-  if (!next) return;
-  const { tex, display } = postponed.get(next)!;
-  renderTeX(next, tex, display);
-  if (belowScreen.size) drainTimer = setTimeout(drainOne, 0);
+  const until = performance.now() + SLICE_MS;
+  for (const el of [...queued.keys()]) {
+    const waiting = postponed.get(el);
+    if (waiting) renderTeX(el, waiting.tex, waiting.display);
+    if (performance.now() >= until) break;
+  }
+  if (queued.size) drainTimer = setTimeout(drain, 0);
+}
+
+function inScope(within: Scope, draw: () => void): void {
+  scope = within;
+  try {
+    draw();
+  } finally {
+    scope = null;
+  }
+  if (queued.size && drainTimer === undefined) drainTimer = setTimeout(drain, 0);
 }
 
 /** Runs `draw` (a lesson's first render); the formulas it leaves below the screen are typeset one per task afterwards. */
 export function drawFirstScreen(draw: () => void): void {
-  firstScreen = { belowIn: new Set() };
-  try {
-    draw();
-  } finally {
-    firstScreen = null;
-  }
-  if (belowScreen.size && drainTimer === undefined) drainTimer = setTimeout(drainOne, 0);
+  inScope({ fold: true, belowIn: new Set(), until: Infinity }, draw);
 }
 
-/** Whether a formula of the first render waits below the screen (see drawFirstScreen); marks it so. */
-function waitsBelowFirstScreen(el: HTMLElement, display: boolean): boolean {
+/** Runs `draw` (a panel brought up after the first screen): the formulas it typesets afresh after the first SLICE_MS wait for the next tasks. */
+export function typesetInSteps(draw: () => void): void {
+  inScope({ fold: false, belowIn: new Set(), until: performance.now() + SLICE_MS }, draw);
+}
+
+function queue(el: HTMLElement, tex: string, display: boolean): void {
   const panel = el.closest('[data-view]') ?? document.body;
-  if (!firstScreen!.belowIn.has(panel)) {
-    if (!display || el.getBoundingClientRect().top < window.innerHeight) return false;
-    firstScreen!.belowIn.add(panel);
-  }
-  belowScreen.set(el, panel);
+  postponed.set(el, { tex, display });
+  queued.set(el, panel);
   el.setAttribute('aria-busy', 'true');
   panel.setAttribute('aria-busy', 'true');
+}
+
+/** Whether a formula of the first render is below the screen (see drawFirstScreen). */
+function belowFirstScreen(within: Scope, el: HTMLElement, display: boolean): boolean {
+  const panel = el.closest('[data-view]') ?? document.body;
+  if (within.belowIn.has(panel)) return true;
+  if (!display || el.getBoundingClientRect().top < window.innerHeight) return false;
+  within.belowIn.add(panel);
   return true;
 }
 
 /** The formula shows its TeX (or is about to, in this call): neither it nor a panel waiting only for it is busy. */
 function markCurrent(el: HTMLElement): void {
   el.removeAttribute('aria-busy');
-  const panel = belowScreen.get(el);
+  const panel = queued.get(el);
   if (!panel) return;
-  belowScreen.delete(el);
-  if (![...belowScreen.values()].includes(panel)) panel.removeAttribute('aria-busy');
+  queued.delete(el);
+  if (![...queued.values()].includes(panel)) panel.removeAttribute('aria-busy');
 }
 
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   postponed.delete(el);
   const last = typeset.get(el);
-  if (firstScreen && !last && waitsBelowFirstScreen(el, display)) {
-    postponed.set(el, { tex, display });
+  if (scope?.fold && !last && belowFirstScreen(scope, el, display)) {
+    queue(el, tex, display);
     return;
   }
   const shown = last?.tex === tex && last.display === display;
@@ -390,6 +420,10 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
       return;
     }
     freshThisFrame++;
+  }
+  if (scope && performance.now() >= scope.until) {
+    queue(el, tex, display);
+    return;
   }
   if (beforeFirst) {
     const prepare = beforeFirst;

@@ -33,7 +33,8 @@ export function isBelowFold(panel: HTMLElement): boolean {
   return panel.isConnected && panel.getBoundingClientRect().top >= window.innerHeight;
 }
 
-export function createWaiting<V extends WaitingView>(views: readonly V[]): Waiting<V> {
+/** `inSteps` runs the bringing up of a view in a task of its own (tex.ts spreads its formulas over tasks). */
+export function createWaiting<V extends WaitingView>(views: readonly V[], inSteps: (bringUp: () => void) => void = (bringUp) => bringUp()): Waiting<V> {
   const offscreen = new Set<HTMLElement>();
   const waiting = new Set<V>();
   let timer: ReturnType<typeof setTimeout> | undefined;
@@ -49,7 +50,7 @@ export function createWaiting<V extends WaitingView>(views: readonly V[]): Waiti
     timer = undefined;
     if (isPointerDown()) return;
     const next = waiting.values().next();
-    if (!next.done) show(next.value);
+    if (!next.done) inSteps(() => show(next.value));
     if (waiting.size) timer = setTimeout(step, 0);
   };
   const visibility = new IntersectionObserver((entries) => {

@@ -115,4 +115,33 @@ test.describe('patched formulas', () => {
     await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
     expect(await formulas.evaluateAll((blocks) => blocks.map((b) => (b as HTMLElement).dataset.tex))).toEqual(lifted);
   });
+
+  test('a drag started while the maths below the first screen is still being typeset leaves what a fresh page shows', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    // A slow machine: each task the page sets for later comes a third of a second later, so the
+    // catch-up below the first screen is still going on when the point is pressed.
+    await page.addInitScript(() => {
+      const later = window.setTimeout;
+      window.setTimeout = ((run: () => void, ms?: number) => later(run, Math.max(ms ?? 0, 300))) as typeof window.setTimeout;
+    });
+    await page.goto('./');
+    await page.evaluate(() => localStorage.clear());
+    await page.goto('./#/catmull-rom');
+    const [x, y] = await pressHandle(page, 'p2');
+    // The premise: some panel or formula below the screen had not been typeset yet.
+    expect(await page.locator('[data-view][aria-busy]').count()).toBeGreaterThan(0);
+    for (let i = 1; i <= 6; i++) await page.mouse.move(x + 8 * i, y + 5 * i);
+    await page.mouse.up();
+    await expect(page.locator('[data-view][aria-busy], [data-view] [aria-busy]')).toHaveCount(0);
+    const formulas = page.locator('[data-view] [data-tex]');
+    const shown = () => formulas.evaluateAll((blocks) => blocks.map((b) => (b as HTMLElement).dataset.tex));
+    const lifted = await shown();
+    expect(lifted.every((tex) => tex)).toBe(true);
+    await expect.poll(() => page.evaluate(() => localStorage.getItem('spline-lab:v1:lesson:catmull-rom') ?? '')).not.toBe('');
+    await page.waitForTimeout(400);
+    await page.reload();
+    await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
+    expect(await shown()).toEqual(lifted);
+  });
 });
