@@ -1,7 +1,8 @@
 /**
  * Views that nobody can see yet wait, and catch up before anyone can read them:
  * - on first render, views below the fold are typeset after the lesson is interactive, one
- *   per task, so a drag that starts meanwhile is not held up;
+ *   per task (and its formulas spread over tasks: tex.ts's typesetInSteps), so a drag that
+ *   starts meanwhile is not held up;
  * - while a point is dragged, views scrolled out of sight wait: laying out their maths every
  *   frame would show nothing. They catch up when they come into view, and all of them when
  *   the pointer lifts (or the page is printed).
