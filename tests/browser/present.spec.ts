@@ -66,6 +66,9 @@ test.describe('presentation mode', () => {
     void errors;
     await openLesson(page, 'hermite');
     await page.keyboard.press('p');
+    // S means "speaker notes" only once the deck shows its first step: the address changes at
+    // once, the deck a task later (on the hash change), and under load S could land in between.
+    await expect(page.locator('body')).toHaveClass(/\bpresenting\b/);
     const popupPromise = context.waitForEvent('page');
     await page.keyboard.press('s');
     const notes = await popupPromise;
