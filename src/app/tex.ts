@@ -1,6 +1,7 @@
 import katex from 'katex';
 import { isPointerDown, onPointerLift } from './pointer';
 import { whenQuiet } from './quiet';
+import { afterNextFrame, inNextTask } from './tasks';
 import { setText } from './views/registry';
 
 /**
@@ -325,9 +326,9 @@ const SLICE_MS = 8;
 let scope: Scope | null = null;
 /** Formulas waiting for a later task, with their panel. */
 const queued = new Map<HTMLElement, Element>();
-let drainTimer: ReturnType<typeof setTimeout> | undefined;
+let drainDue = false;
 function drain(): void {
-  drainTimer = undefined;
+  drainDue = false;
   if (isPointerDown()) return;
   const until = performance.now() + SLICE_MS;
   for (const el of [...queued.keys()]) {
@@ -335,7 +336,10 @@ function drain(): void {
     if (waiting) renderTeX(el, waiting.tex, waiting.display);
     if (performance.now() >= until) break;
   }
-  if (queued.size) drainTimer = setTimeout(drain, 0);
+  if (queued.size) {
+    drainDue = true;
+    inNextTask(drain);
+  }
 }
 
 function inScope(within: Scope, draw: () => void): void {
@@ -345,7 +349,10 @@ function inScope(within: Scope, draw: () => void): void {
   } finally {
     scope = null;
   }
-  if (queued.size && drainTimer === undefined) drainTimer = setTimeout(drain, 0);
+  if (queued.size && !drainDue) {
+    drainDue = true;
+    afterNextFrame(drain);
+  }
 }
 
 /** Runs `draw` (a lesson's first render); the formulas it leaves below the screen are typeset one per task afterwards. */

@@ -9,6 +9,7 @@
  * A waiting panel carries `aria-busy="true"`: its content is not current.
  */
 import { isPointerDown } from './pointer';
+import { afterNextFrame, inNextTask } from './tasks';
 
 export interface WaitingView {
   panel: HTMLElement;
@@ -38,7 +39,8 @@ export function isBelowFold(panel: HTMLElement): boolean {
 export function createWaiting<V extends WaitingView>(views: readonly V[], inSteps: (bringUp: () => void) => void = (bringUp) => bringUp()): Waiting<V> {
   const offscreen = new Set<HTMLElement>();
   const waiting = new Set<V>();
-  let timer: ReturnType<typeof setTimeout> | undefined;
+  /** Cancels the step that is due, if one is. */
+  let cancelStep: (() => void) | null = null;
   const show = (view: V) => {
     waiting.delete(view);
     view.panel.removeAttribute('aria-busy');
@@ -48,11 +50,11 @@ export function createWaiting<V extends WaitingView>(views: readonly V[], inStep
     for (const view of [...waiting]) if (all || !offscreen.has(view.panel)) show(view);
   };
   const step = () => {
-    timer = undefined;
+    cancelStep = null;
     if (isPointerDown()) return;
     const next = waiting.values().next();
     if (!next.done) inSteps(() => show(next.value));
-    if (waiting.size) timer = setTimeout(step, 0);
+    if (waiting.size) cancelStep = inNextTask(step);
   };
   const visibility = new IntersectionObserver((entries) => {
     for (const e of entries) {
@@ -76,12 +78,12 @@ export function createWaiting<V extends WaitingView>(views: readonly V[], inStep
     catchUp,
     drain() {
       // During a drag the lift brings everything up: a timer per frame would only find the pointer down.
-      if (waiting.size && timer === undefined && !isPointerDown()) timer = setTimeout(step, 0);
+      if (waiting.size && !cancelStep && !isPointerDown()) cancelStep = afterNextFrame(step);
     },
     dispose() {
       visibility.disconnect();
       window.removeEventListener('beforeprint', beforePrint);
-      clearTimeout(timer);
+      cancelStep?.();
     },
   };
 }
