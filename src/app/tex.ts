@@ -311,7 +311,8 @@ function watchSight(el: HTMLElement): void {
  * - a panel brought up after it typesets formulas afresh for SLICE_MS at most (and at least
  *   one), and the rest in the tasks after it: a panel of three large formulas was one task of
  *   150 ms, which a drag started then had to wait out.
- * A waiting formula and its panel carry aria-busy until it is typeset.
+ * The waiting formulas are typeset from the task after the next frame on (tasks.ts). A waiting
+ * formula and its panel carry aria-busy until it is typeset.
  */
 interface Scope {
   /** Formulas below the screen wait (the first screen). */
@@ -355,7 +356,7 @@ function inScope(within: Scope, draw: () => void): void {
   }
 }
 
-/** Runs `draw` (a lesson's first render); the formulas it leaves below the screen are typeset one per task afterwards. */
+/** Runs `draw` (a lesson's first render); the formulas it leaves below the screen are typeset after the next frame, SLICE_MS of them per task. */
 export function drawFirstScreen(draw: () => void): void {
   inScope({ fold: true, belowIn: new Set(), until: Infinity }, draw);
 }
