@@ -315,10 +315,8 @@ function watchSight(el: HTMLElement): void {
  * formula and its panel carry aria-busy until it is typeset.
  */
 interface Scope {
-  /** Formulas below the screen wait (the first screen). */
-  fold: boolean;
-  /** Panels with a formula below the screen. */
-  belowIn: Set<Element>;
+  /** The first screen: the panels found to reach below it (their later formulas wait). Null for a panel brought up later. */
+  belowIn: Set<Element> | null;
   /** Until when fresh typesets go ahead; after it they wait (panels brought up later). */
   until: number;
 }
@@ -358,28 +356,28 @@ function inScope(within: Scope, draw: () => void): void {
 
 /** Runs `draw` (a lesson's first render); the formulas it leaves below the screen are typeset after the next frame, SLICE_MS of them per task. */
 export function drawFirstScreen(draw: () => void): void {
-  inScope({ fold: true, belowIn: new Set(), until: Infinity }, draw);
+  inScope({ belowIn: new Set(), until: Infinity }, draw);
 }
 
 /** Runs `draw` (a panel brought up after the first screen): the formulas it typesets afresh after the first SLICE_MS wait for the next tasks. */
 export function typesetInSteps(draw: () => void): void {
-  inScope({ fold: false, belowIn: new Set(), until: performance.now() + SLICE_MS }, draw);
+  inScope({ belowIn: null, until: performance.now() + SLICE_MS }, draw);
 }
 
-function queue(el: HTMLElement, tex: string, display: boolean): void {
-  const panel = el.closest('[data-view]') ?? document.body;
+const panelOf = (el: HTMLElement): Element => el.closest('[data-view]') ?? document.body;
+
+function queue(el: HTMLElement, tex: string, display: boolean, panel = panelOf(el)): void {
   postponed.set(el, { tex, display });
   queued.set(el, panel);
   el.setAttribute('aria-busy', 'true');
   panel.setAttribute('aria-busy', 'true');
 }
 
-/** Whether a formula of the first render is below the screen (see drawFirstScreen). */
-function belowFirstScreen(within: Scope, el: HTMLElement, display: boolean): boolean {
-  const panel = el.closest('[data-view]') ?? document.body;
-  if (within.belowIn.has(panel)) return true;
+/** Whether a formula of the first render is below the screen (see drawFirstScreen); the panels found so far are `belowIn`. */
+function belowFirstScreen(belowIn: Set<Element>, panel: Element, el: HTMLElement, display: boolean): boolean {
+  if (belowIn.has(panel)) return true;
   if (!display || el.getBoundingClientRect().top < window.innerHeight) return false;
-  within.belowIn.add(panel);
+  belowIn.add(panel);
   return true;
 }
 
@@ -395,9 +393,12 @@ function markCurrent(el: HTMLElement): void {
 export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   postponed.delete(el);
   const last = typeset.get(el);
-  if (scope?.fold && !last && belowFirstScreen(scope, el, display)) {
-    queue(el, tex, display);
-    return;
+  if (scope?.belowIn && !last) {
+    const panel = panelOf(el);
+    if (belowFirstScreen(scope.belowIn, panel, el, display)) {
+      queue(el, tex, display, panel);
+      return;
+    }
   }
   const shown = last?.tex === tex && last.display === display;
   if (last && !shown && isPointerDown() && outOfSight.has(el)) {
