@@ -8,6 +8,7 @@ import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from
 import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
+import { holdNumbers } from './live-numbers';
 import { createWaiting, isBelowFold } from './waiting';
 import { drawFirstScreen, typesetInSteps } from './tex';
 import { present } from './model/lazy';
@@ -222,7 +223,10 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       return !panel.hidden;
     });
     const dragging = isPointerDown();
-    if (dragging) sizes.hold(shown.map(({ panel }) => panel));
+    if (dragging) {
+      sizes.hold(shown.map(({ panel }) => panel));
+      holdNumbers();
+    }
     // The first screen is typeset at once; what lies below it waits for the next tasks: the
     // panels below it, and the formulas below it in a panel that reaches past it (tex.ts). The
     // first view shown is on it: asking the layout about it would only lay out empty panels.

@@ -1,8 +1,8 @@
 import katex from 'katex';
+import { setNumber } from './live-numbers';
 import { isPointerDown, onPointerLift } from './pointer';
 import { whenQuiet } from './quiet';
 import { afterNextFrame, inNextTask } from './tasks';
-import { setText } from './views/registry';
 
 /**
  * KaTeX into an element, cheaply enough to run on every frame of a drag.
@@ -216,7 +216,7 @@ function patch(last: Typeset, values: Value[]): boolean {
   for (const change of changes) {
     const { value, slot } = change;
     if (digitsOnly(change)) {
-      value.digits.forEach((d, k) => setText(slot.digits![k]!, d));
+      value.digits.forEach((d, k) => setNumber(slot.digits![k]!, d));
     } else {
       slot.wrapper.replaceChildren(...entryNodes(value));
       slot.digits = digitSpans(slot.wrapper, value);
@@ -412,7 +412,7 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
     const next = valuesOf(tex);
     const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
     if (next.shape === last.shape && !(signsChange && !last.signSlots) && patch(last, next.values)) {
-      if (signsChange) next.signs.forEach((sign, i) => setText(last.signSlots![i]!, SIGN_OUTPUT[sign]!));
+      if (signsChange) next.signs.forEach((sign, i) => setNumber(last.signSlots![i]!, SIGN_OUTPUT[sign]!));
       last.tex = tex;
       last.values = next.values;
       last.signs = next.signs;

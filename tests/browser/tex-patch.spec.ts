@@ -116,6 +116,55 @@ test.describe('patched formulas', () => {
     expect(await formulas.evaluateAll((blocks) => blocks.map((b) => (b as HTMLElement).dataset.tex))).toEqual(lifted);
   });
 
+  test('during a drag a changed number is drawn by a face over its own room, and the lift shows plain digits reading the same', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openLesson(page, 'catmull-rom');
+    const [x, y] = await pressHandle(page, 'p1');
+    for (let i = 1; i <= 12; i++) await page.mouse.move(x + 4 * i, y - 3 * i);
+    await expect.poll(() => page.locator('[data-view] .tex .live').count()).toBeGreaterThan(3);
+    // Each face's text stands where the number's own digits do: centred on them, on their line.
+    const misplaced = await page.locator('[data-view] .tex .live').evaluateAll((spans) => {
+      const box = (node: Node) => {
+        const range = document.createRange();
+        range.selectNodeContents(node);
+        return range.getBoundingClientRect();
+      };
+      return spans.flatMap((span) => {
+        const [room, face] = [span.querySelector('.live-room')!, span.querySelector('.live-face')!];
+        const [r, f] = [box(room), box(face)];
+        const off = Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
+        return off > 0.05 ? [`${room.textContent} → ${face.textContent}: ${off.toFixed(2)} px`] : [];
+      });
+    });
+    expect(misplaced).toEqual([]);
+    // A room grows when a value needs more of it, and never shrinks while the pointer is down.
+    await page.locator('[data-view] .tex .live').evaluateAll((spans) => {
+      (window as unknown as { rooms: Map<Element, number> }).rooms = new Map(spans.map((s) => [s, s.getBoundingClientRect().width]));
+    });
+    for (let i = 1; i <= 12; i++) await page.mouse.move(x + 48 - 7 * i, y - 36 + 5 * i);
+    // Still pressed, the page catches up with the last move (fresh typesets go one per frame).
+    await page.waitForTimeout(300);
+    const shrunk = await page.evaluate(() => [...(window as unknown as { rooms: Map<Element, number> }).rooms].filter(([s, w]) => s.isConnected && s.classList.contains('live') && s.getBoundingClientRect().width < w - 0.01).length);
+    expect(shrunk).toBe(0);
+    /** What each formula shows (its text without the unseen digits under the faces), and whether it is current rather than waiting out of sight. */
+    const seen = () =>
+      page.locator('[data-view] .tex').evaluateAll((blocks) =>
+        blocks.map((block) => {
+          const walker = document.createTreeWalker(block.querySelector('.katex-html')!, NodeFilter.SHOW_TEXT);
+          let text = '';
+          for (let node = walker.nextNode(); node; node = walker.nextNode()) if (!node.parentElement?.closest('.live-room')) text += node.textContent;
+          return { text, current: !block.closest('[aria-busy]') };
+        }),
+      );
+    const during = await seen();
+    expect(during.filter((f) => f.current).length).toBeGreaterThan(2);
+    await page.mouse.up();
+    await expect(page.locator('[data-view] .live, [data-view] .live-face')).toHaveCount(0);
+    const lifted = await seen();
+    expect(lifted.map((f, i) => (during[i]!.current ? f.text : null))).toEqual(during.map((f) => (f.current ? f.text : null)));
+  });
+
   test('a drag started while the maths below the first screen is still being typeset leaves what a fresh page shows', async ({ page, errors }) => {
     void errors;
     await page.setViewportSize({ width: 1280, height: 800 });
