@@ -6,6 +6,7 @@ import { allLessons, getLesson, lessonSteps, type LessonDefinition } from './les
 import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
 import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
 import { isOwnUrlState, rememberUrlState } from './persist';
+import { isPointerDown, onPointerLift } from './pointer';
 import { decodeState, encodeState } from './share';
 import { mountLesson, toc, type MountedLesson } from './shell';
 import { EXERCISES_ROUTE } from './exercises/registry';
@@ -91,6 +92,7 @@ export function startApp(app: HTMLElement): void {
   let mounted: { lesson: LessonDefinition; view: MountedLesson } | null = null;
   let step: number | null = null;
   let urlTimer = 0;
+  let urlAfterLift = false;
 
   const currentRoute = (): Route => parseRoute(location.hash);
 
@@ -100,15 +102,28 @@ export function startApp(app: HTMLElement): void {
     else location.hash = hash;
   };
 
-  /** Keeps the link in the address bar equal to the state, without flooding history. */
+  const writeUrl = () => {
+    if (!mounted) return;
+    const encoded = encodeState(mounted.view.store.state);
+    rememberUrlState(mounted.lesson.id, encoded);
+    go({ ...currentRoute(), lesson: mounted.lesson.id, state: encoded }, true);
+  };
+  /**
+   * Keeps the link in the address bar equal to the state, without flooding history. During a
+   * drag the link is written when the pointer lifts: replacing the URL took 5–8 ms here, a
+   * dropped frame once a second.
+   */
   const syncUrl = () => {
-    if (urlTimer || !mounted) return;
+    if (urlTimer || urlAfterLift || !mounted) return;
     urlTimer = window.setTimeout(() => {
       urlTimer = 0;
-      if (!mounted) return;
-      const encoded = encodeState(mounted.view.store.state);
-      rememberUrlState(mounted.lesson.id, encoded);
-      go({ ...currentRoute(), lesson: mounted.lesson.id, state: encoded }, true);
+      if (!isPointerDown()) return writeUrl();
+      urlAfterLift = true;
+      const stop = onPointerLift(() => {
+        stop();
+        urlAfterLift = false;
+        writeUrl();
+      });
     }, URL_THROTTLE_MS);
   };
 

@@ -1,4 +1,4 @@
-import { expect, test } from './fixtures';
+import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
 
 test('the built app renders its table of contents with no console error', async ({ page, errors }) => {
   void errors;
@@ -37,4 +37,26 @@ test('the fonts of the first formulas come with the script: no request for them,
   await expect(page.locator('[data-view="equations"] .katex').first()).toBeVisible();
   await expect(page.locator('[data-view][aria-busy]')).toHaveCount(0);
   expect(fonts.filter((f) => /KaTeX_(Main-Regular|Math-Italic|Size1-Regular|Size2-Regular)/.test(f))).toEqual([]);
+});
+
+test('the address bar keeps its link during a drag and holds the new state once the pointer lifts', async ({ page, errors }) => {
+  void errors;
+  await openLesson(page, 'hermite');
+  const before = page.url();
+  const [x, y] = await pressHandle(page, 'p0');
+  // Longer than the link's one-second throttle.
+  for (let i = 1; i <= 15; i++) {
+    await page.mouse.move(x + 4 * i, y - 3 * i);
+    await page.waitForTimeout(100);
+  }
+  expect(page.url()).toBe(before);
+  await page.mouse.up();
+  await expect.poll(() => page.url(), { timeout: 5000 }).toContain('?s=');
+  const dragged = await tableText(page);
+  // The link opens the state the drag left.
+  const link = page.url();
+  const other = await page.context().newPage();
+  await other.goto(link);
+  await expect(other.locator('[data-lesson="hermite"]')).toBeVisible();
+  expect(await tableText(other)).toEqual(dragged);
 });
