@@ -246,6 +246,26 @@ async function readings(plot: Locator): Promise<{ head: string[]; rows: string[]
   };
 }
 
+test.describe('maths for screen readers', () => {
+  test('formulas reach the accessibility tree as MathML, their letters plain rather than the italic code points they are drawn with', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const cdp = await page.context().newCDPSession(page);
+    const { nodes } = (await cdp.send('Accessibility.getFullAXTree')) as { nodes: { nodeId: string; role?: { value: string }; name?: { value: string }; childIds?: string[] }[] };
+    const byId = new Map(nodes.map((n) => [n.nodeId, n]));
+    const textUnder = (id: string): string => {
+      const node = byId.get(id);
+      if (!node) return '';
+      return node.role?.value === 'StaticText' ? (node.name?.value ?? '') : (node.childIds ?? []).map(textUnder).join('');
+    };
+    const identifiers = nodes.filter((n) => n.role?.value === 'MathMLIdentifier').map((n) => textUnder(n.nodeId));
+    expect(nodes.filter((n) => n.role?.value === 'MathMLMath').length).toBeGreaterThan(5);
+    expect(identifiers).toEqual(expect.arrayContaining(['X', 'Y', 'a', 'b', 'c', 'd', 't']));
+    // Mathematical Alphanumeric Symbols (𝑋, 𝑎): what text-transform: math-auto draws a lone <mi> with.
+    expect(identifiers.filter((text) => /[\u{1D400}-\u{1D7FF}]/u.test(text))).toEqual([]);
+  });
+});
+
 test.describe('plots for those who cannot see them', () => {
   test('Hermite: the blending and per-axis plots read out their functions at t = 0, ½, 1, as the core computes them', async ({ page, errors }) => {
     void errors;
