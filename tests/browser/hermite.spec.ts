@@ -1,19 +1,23 @@
 import { cubicCoefficientsExact } from '../../src/core';
-import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, test } from './fixtures';
+import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, tableText, test } from './fixtures';
 
 const COEFFICIENT_AXES = ['x', 'y'] as const;
 
 /** What the core says the coefficients are for the geometry currently in the table. */
+/** The core's exact coefficients for geometry rows of exact strings (row i, axis k). */
+function coefficientsOf(rows: string[][]): Record<string, string[]> {
+  return Object.fromEntries(COEFFICIENT_AXES.map((name, k) => [name, cubicCoefficientsExact('hermite', [0, 1, 2, 3].map((row) => rows[row]![k]!)).map(String)]));
+}
+
+/** The core's coefficients for what the table of exact values shows. */
 async function coreCoefficients(page: import('@playwright/test').Page) {
-  const values = await page.locator('[data-view="curve"] .coords input').evaluateAll((inputs) =>
-    (inputs as HTMLInputElement[]).map((i) => ({ row: Number(i.dataset.row), axis: Number(i.dataset.axis), value: i.value })),
-  );
-  const out: Record<string, string[]> = {};
-  COEFFICIENT_AXES.forEach((name, k) => {
-    const g = [0, 1, 2, 3].map((row) => values.find((v) => v.row === row && v.axis === k)!.value);
-    out[name] = cubicCoefficientsExact('hermite', g).map(String);
-  });
-  return out;
+  return coefficientsOf(await tableText(page));
+}
+
+/** The core's coefficients for the state saved a moment after each change: it is current during a drag, when the table may wait out of sight. */
+async function savedCoefficients(page: import('@playwright/test').Page) {
+  const points = await page.evaluate(() => (JSON.parse(localStorage.getItem('spline-lab:v1:lesson:hermite') ?? '{}') as { points?: number[][] }).points);
+  return points ? coefficientsOf(points.map((p) => p.map(String))) : null;
 }
 
 test.describe('Hermite lesson', () => {
@@ -83,8 +87,10 @@ test.describe('Hermite lesson', () => {
     expect((await coefficients.boundingBox())!.y).toBeGreaterThan(800);
     const [x, y] = await pressHandle(page, 'p1');
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
-    await expect.poll(async () => (await coreCoefficients(page)).x).not.toEqual(['3', '-5', '1', '3']);
-    const during = await coreCoefficients(page);
+    await expect.poll(async () => (await savedCoefficients(page))?.x).not.toEqual(['3', '-5', '1', '3']);
+    // The state is saved 300 ms after a change: by then the last move's is.
+    await page.waitForTimeout(400);
+    const during = (await savedCoefficients(page))!;
     await coefficients.evaluate((panel) => panel.scrollIntoView());
     await expect.poll(() => shownCoefficients(page)).toEqual(during);
     await page.evaluate(() => window.scrollTo(0, 0));

@@ -1,6 +1,6 @@
 // Catmull-Rom, Bézier, continuity and Lagrange lessons, driven as a student would.
 import { cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
-import { dragHandle, expect, firstFrame, openLesson, shownCoefficients, tableText, test } from './fixtures';
+import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, tableText, test } from './fixtures';
 import type { Page } from '@playwright/test';
 
 const badge = (page: Page, label: string) => page.locator(`[data-badge="${label}"]`);
@@ -42,6 +42,33 @@ test.describe('Catmull-Rom lesson', () => {
     await expect(y.locator('.katex')).toHaveCount(1);
     await expect(y).toHaveAttribute('data-tex', /Y\(0\)/);
     await expect(page.locator('[data-view="equations"] .tex').first()).toHaveAttribute('data-tex', /X\(0\)/);
+  });
+
+  test('during a drag the table of exact values waits while out of sight, busy, and catches up in sight or when the drag ends', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'catmull-rom');
+    const table = page.locator('[data-view="curve"] .point-table');
+    // The premise at this size: the table lies below the screen.
+    expect(await table.evaluate((node) => node.getBoundingClientRect().top >= innerHeight)).toBe(true);
+    const start = await tableText(page);
+    const [x, y] = await pressHandle(page, 'p1');
+    for (let i = 1; i <= 6; i++) await page.mouse.move(x + 9 * i, y + 6 * i);
+    await expect(table).toHaveAttribute('aria-busy', 'true');
+    expect(await tableText(page)).toEqual(start);
+    // Scrolled into view while the pointer is still down, it catches up.
+    await table.evaluate((node) => node.scrollIntoView({ block: 'end' }));
+    await expect(table).not.toHaveAttribute('aria-busy');
+    expect((await tableText(page))[1]).not.toEqual(start[1]);
+    await page.evaluate(() => scrollTo(0, 0));
+    for (let i = 7; i <= 10; i++) await page.mouse.move(x + 9 * i, y + 6 * i);
+    await expect(table).toHaveAttribute('aria-busy', 'true');
+    await page.mouse.up();
+    await expect(table).not.toHaveAttribute('aria-busy');
+    // It shows where the point ended, as its handle says once the drag is over.
+    const said = (await page.locator('[data-view="curve"] .handle[data-id="p1"]').getAttribute('aria-valuetext'))!.match(/x (\S+), y (\S+)/)!.slice(1).map(Number);
+    const shown = (await tableText(page))[1]!.map((text) => (text.includes('/') ? Number(text.split('/')[0]) / Number(text.split('/')[1]) : Number(text)));
+    expect(Math.max(...shown.map((v, k) => Math.abs(v - said[k]!)))).toBeLessThan(1e-3);
   });
 
   test('tension and segment controls change the system shown', async ({ page, errors }) => {

@@ -123,6 +123,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     },
     ended: () => {
       if (unspoken) describeScene(unspoken.scene, unspoken.t);
+      if (tableWaits) showTable(ctx.getState());
     },
   });
 
@@ -411,6 +412,23 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     );
   }
 
+  /**
+   * During a drag the table below the plot waits while it is out of sight (as formulas and
+   * panels do): writing a field is laid out for no one. It is busy meanwhile, and catches up
+   * when it comes into view or the drag ends.
+   */
+  let tableInSight = true;
+  let tableWaits = false;
+  const showTable = (state: LessonState) => {
+    tableWaits = false;
+    tableWrap.removeAttribute('aria-busy');
+    drawTable(state);
+  };
+  new IntersectionObserver(([entry]) => {
+    tableInSight = entry?.isIntersecting ?? true;
+    if (tableInSight && tableWaits) showTable(ctx.getState());
+  }).observe(tableWrap);
+
   function commitField(input: HTMLInputElement, row: number, axis: number) {
     const state = ctx.getState();
     let value: number;
@@ -485,7 +503,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawOverlays(scene);
       drawMarker(scene);
       drawHandles(scene);
-      drawTable(state);
+      if (pointer.isDragging() && !tableInSight) {
+        if (!tableWaits) tableWrap.setAttribute('aria-busy', 'true');
+        tableWaits = true;
+      } else showTable(state);
       drawReadouts(scene.readouts ?? []);
       drawLegend(scene);
       const [tMin, tMax] = scene.tRange ?? [0, 1];
