@@ -252,6 +252,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     dispose: () => {
       store.dispose();
       waiting.dispose();
+      for (const { view } of views) view.dispose?.();
       stopListening();
       sizes.release();
     },

@@ -4,6 +4,7 @@ import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } fr
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, xy, type Frame } from './frame';
+import { createWaiting } from '../waiting';
 import { handlePointer } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
 
@@ -123,7 +124,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     },
     ended: () => {
       if (unspoken) describeScene(unspoken.scene, unspoken.t);
-      if (tableWaits) showTable(ctx.getState());
+      tableWaiting.catchUp(true);
     },
   });
 
@@ -412,22 +413,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     );
   }
 
-  /**
-   * During a drag the table below the plot waits while it is out of sight (as formulas and
-   * panels do): writing a field is laid out for no one. It is busy meanwhile, and catches up
-   * when it comes into view or the drag ends.
-   */
-  let tableInSight = true;
-  let tableWaits = false;
-  const showTable = (state: LessonState) => {
-    tableWaits = false;
-    tableWrap.removeAttribute('aria-busy');
-    drawTable(state);
-  };
-  new IntersectionObserver(([entry]) => {
-    tableInSight = entry?.isIntersecting ?? true;
-    if (tableInSight && tableWaits) showTable(ctx.getState());
-  }).observe(tableWrap);
+  /** During a drag the table below the plot waits while out of sight, as panels do (waiting.ts): its fields would be laid out for no one. */
+  let tableState = ctx.getState();
+  const table = { panel: tableWrap, refresh: () => drawTable(tableState) };
+  const tableWaiting = createWaiting([table]);
 
   function commitField(input: HTMLInputElement, row: number, axis: number) {
     const state = ctx.getState();
@@ -493,6 +482,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   plot.prepend(defs);
 
   return {
+    dispose: () => tableWaiting.dispose(),
     update(model: import('../model/types').LessonModel, state: LessonState) {
       const scene = model.scene;
       if (!scene) return;
@@ -503,10 +493,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawOverlays(scene);
       drawMarker(scene);
       drawHandles(scene);
-      if (pointer.isDragging() && !tableInSight) {
-        if (!tableWaits) tableWrap.setAttribute('aria-busy', 'true');
-        tableWaits = true;
-      } else showTable(state);
+      tableState = state;
+      if (pointer.isDragging() && tableWaiting.isOffscreen(tableWrap)) tableWaiting.wait(table);
+      else tableWaiting.show(table);
       drawReadouts(scene.readouts ?? []);
       drawLegend(scene);
       const [tMin, tMax] = scene.tRange ?? [0, 1];

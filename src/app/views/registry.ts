@@ -16,6 +16,8 @@ export interface ViewContext {
 
 export interface ViewInstance {
   update(model: LessonModel, state: LessonState): void;
+  /** Lets go of what the view holds outside its panel (observers, window listeners). */
+  dispose?(): void;
 }
 
 export type ViewFactory = (root: HTMLElement, ctx: ViewContext) => ViewInstance;
