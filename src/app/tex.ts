@@ -1,5 +1,5 @@
 import katex from 'katex';
-import { setNumber } from './live-numbers';
+import { emsOf, fitEntry, setEntry, setNumber } from './live-numbers';
 import { isPointerDown, onPointerLift } from './pointer';
 import { whenQuiet } from './quiet';
 import { afterNextFrame, inNextTask } from './tasks';
@@ -14,7 +14,8 @@ import { afterNextFrame, inNextTask } from './tasks';
  * - a number that keeps its form (whole, or a fraction, and its sign) gets new digits. KaTeX
  *   lays digits out by text flow and gives every digit the same height, so this is the very
  *   output a fresh typeset would give;
- * - a matrix or aligned entry that changes form (3 ↔ −³⁄₂₀) is typeset alone and swapped in.
+ * - a matrix or aligned entry that changes form (3 ↔ −³⁄₂₀) is typeset alone and swapped in
+ *   (during a drag, into a face of its own: live-numbers.ts).
  *   Its row keeps its height, which differs from a fresh typeset's by at most 0.005 em;
  * - a binary + or − between terms that flips gets the other character: KaTeX sets both with the
  *   same width and spacing.
@@ -206,6 +207,12 @@ function entryNodes(value: Value): Element[] {
   return [...scratch.querySelectorAll('.katex-html > .katex-base > *, .katex-html > *:not(.katex-base)')].filter((n) => !n.classList.contains('katex-strut') && !n.classList.contains('katex-base'));
 }
 
+/** How wide an entry typeset alone is, in ems: a text-style fraction sets its parts at 0.7, between null delimiters of 0.12. */
+function entryEms(value: Value): number {
+  const sign = value.negative ? emsOf('\u2212') : 0;
+  return sign + (value.form === 'whole' ? emsOf(value.digits[0]!) : 0.24 + 0.7 * Math.max(...value.digits.map(emsOf)));
+}
+
 /** Patches `last` to show `values`; false (nothing changed) if some value cannot be patched. */
 function patch(last: Typeset, values: Value[]): boolean {
   const slots = last.slots!;
@@ -217,9 +224,9 @@ function patch(last: Typeset, values: Value[]): boolean {
     const { value, slot } = change;
     if (digitsOnly(change)) {
       value.digits.forEach((d, k) => setNumber(slot.digits![k]!, d));
+      if (value.entry) fitEntry(slot.wrapper, entryEms(value));
     } else {
-      slot.wrapper.replaceChildren(...entryNodes(value));
-      slot.digits = digitSpans(slot.wrapper, value);
+      slot.digits = digitSpans(setEntry(slot.wrapper, entryNodes(value), entryEms(value)), value);
     }
   }
   return true;

@@ -1,3 +1,4 @@
+import type { Page } from '@playwright/test';
 import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
 
 /**
@@ -7,6 +8,36 @@ import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
  */
 /** A table field's text ("1.15", "-23/20") as a number. */
 const exactNumber = (text: string) => (text.includes('/') ? Number(text.split('/')[0]) / Number(text.split('/')[1]) : Number(text));
+
+/** What each formula shows (its text without the unseen digits under the faces), and whether it is current rather than waiting out of sight. */
+const seenFormulas = (page: Page) =>
+  page.locator('[data-view] .tex').evaluateAll((blocks) =>
+    blocks.map((block) => {
+      const walker = document.createTreeWalker(block.querySelector('.katex-html')!, NodeFilter.SHOW_TEXT);
+      let text = '';
+      for (let node = walker.nextNode(); node; node = walker.nextNode()) if (!node.parentElement?.closest('.live-room')) text += node.textContent;
+      return { text, current: !block.closest('[aria-busy]') };
+    }),
+  );
+
+/** At 1920×1080, where most formulas are in sight: presses `handle` and moves it `moves` steps of `step` px; returns where it was pressed. */
+async function dragOnWideScreen(page: Page, lesson: string, handle: string, [dx, dy]: [number, number], moves: number): Promise<[number, number]> {
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await openLesson(page, lesson);
+  const [x, y] = await pressHandle(page, handle);
+  for (let i = 1; i <= moves; i++) await page.mouse.move(x + dx * i, y + dy * i);
+  return [x, y];
+}
+
+/** With the pointer still down: lifting it shows plain KaTeX output, reading as the faces did in every formula that was current. */
+async function expectSameTextOnLift(page: Page, currentAtLeast: number): Promise<void> {
+  const during = await seenFormulas(page);
+  expect(during.filter((f) => f.current).length).toBeGreaterThanOrEqual(currentAtLeast);
+  await page.mouse.up();
+  await expect(page.locator('[data-view] .live, [data-view] .live-entry, [data-view] .live-face')).toHaveCount(0);
+  const lifted = await seenFormulas(page);
+  expect(lifted.map((f, i) => (during[i]!.current ? f.text : null))).toEqual(during.map((f) => (f.current ? f.text : null)));
+}
 
 test.describe('patched formulas', () => {
   test('new digits and a flipped binary sign read exactly as a fresh typeset', async ({ page, errors }) => {
@@ -118,10 +149,7 @@ test.describe('patched formulas', () => {
 
   test('during a drag a changed number is drawn by a face over its own room, and the lift shows plain digits reading the same', async ({ page, errors }) => {
     void errors;
-    await page.setViewportSize({ width: 1920, height: 1080 });
-    await openLesson(page, 'catmull-rom');
-    const [x, y] = await pressHandle(page, 'p1');
-    for (let i = 1; i <= 12; i++) await page.mouse.move(x + 4 * i, y - 3 * i);
+    const [x, y] = await dragOnWideScreen(page, 'catmull-rom', 'p1', [4, -3], 12);
     await expect.poll(() => page.locator('[data-view] .tex .live').count()).toBeGreaterThan(3);
     // Each face's text stands where the number's own digits do: centred on them, on their line.
     const misplaced = await page.locator('[data-view] .tex .live').evaluateAll((spans) => {
@@ -147,22 +175,54 @@ test.describe('patched formulas', () => {
     await page.waitForTimeout(300);
     const shrunk = await page.evaluate(() => [...(window as unknown as { rooms: Map<Element, number> }).rooms].filter(([s, w]) => s.isConnected && s.classList.contains('live') && s.getBoundingClientRect().width < w - 0.01).length);
     expect(shrunk).toBe(0);
-    /** What each formula shows (its text without the unseen digits under the faces), and whether it is current rather than waiting out of sight. */
-    const seen = () =>
-      page.locator('[data-view] .tex').evaluateAll((blocks) =>
-        blocks.map((block) => {
-          const walker = document.createTreeWalker(block.querySelector('.katex-html')!, NodeFilter.SHOW_TEXT);
-          let text = '';
-          for (let node = walker.nextNode(); node; node = walker.nextNode()) if (!node.parentElement?.closest('.live-room')) text += node.textContent;
-          return { text, current: !block.closest('[aria-busy]') };
+    await expectSameTextOnLift(page, 3);
+  });
+
+  test('during a drag a matrix entry that changes form is drawn by a face over its own room, on its own baseline', async ({ page, errors }) => {
+    void errors;
+    // p0's x is 1/4: moving it passes whole numbers and fractions, so the x vector's and the
+    // coefficients' entries change form.
+    const [x, y] = await dragOnWideScreen(page, 'bezier', 'p0', [3, -2], 24);
+    await expect.poll(() => page.locator('[data-view] .tex .live-entry').count()).toBeGreaterThan(1);
+    await page.waitForTimeout(300);
+    /** Each entry's room and face: the text each shows (without the unseen digits of faces inside them) and where that text stands. */
+    const entries = () =>
+      page.locator('[data-view] .tex .live-entry').evaluateAll((wrappers) =>
+        wrappers.map((wrapper) => {
+          const [room, line] = [wrapper.querySelector(':scope > .live-room')!, wrapper.querySelector(':scope > .live-face > span')!];
+          const shown = (node: Element) => {
+            const copy = node.cloneNode(true) as Element;
+            copy.querySelectorAll('.live-room').forEach((r) => r.remove());
+            return copy.textContent;
+          };
+          const box = (node: Node) => {
+            const range = document.createRange();
+            range.selectNodeContents(node);
+            const { left, top, right, bottom } = range.getBoundingClientRect();
+            return { left, top, right, bottom };
+          };
+          return { room: shown(room), face: shown(line), roomBox: box(room), faceBox: box(line), width: wrapper.getBoundingClientRect().width };
         }),
       );
-    const during = await seen();
-    expect(during.filter((f) => f.current).length).toBeGreaterThan(2);
-    await page.mouse.up();
-    await expect(page.locator('[data-view] .live, [data-view] .live-face')).toHaveCount(0);
-    const lifted = await seen();
-    expect(lifted.map((f, i) => (during[i]!.current ? f.text : null))).toEqual(during.map((f) => (f.current ? f.text : null)));
+    const held = await entries();
+    // Where a face shows what its room holds (its first frame), the two coincide: same place, same baseline.
+    const same = held.filter((e) => e.room === e.face);
+    expect(same.length).toBeGreaterThan(0);
+    const off = same.map((e) => Math.max(...(['left', 'top', 'right', 'bottom'] as const).map((k) => Math.abs(e.roomBox[k] - e.faceBox[k]))));
+    expect(Math.max(...off)).toBeLessThan(0.05);
+    // As the value changes the room keeps the widest form so far: never narrower than the face's entry.
+    for (let i = 1; i <= 30; i++) await page.mouse.move(x + 72 - 5 * i, y - 48 + 3 * i);
+    await page.waitForTimeout(300);
+    const later = await entries();
+    expect(later.length).toBeGreaterThanOrEqual(held.length);
+    for (const e of later) {
+      expect(e.faceBox.left).toBeGreaterThanOrEqual(e.roomBox.left - 0.5);
+      expect(e.faceBox.right).toBeLessThanOrEqual(e.roomBox.right + 0.5);
+    }
+    const widths = held.map((e) => e.width);
+    expect(later.slice(0, held.length).every((e, i) => e.width >= widths[i]! - 0.01)).toBe(true);
+    // The x and y systems of the basis matrix.
+    await expectSameTextOnLift(page, 2);
   });
 
   test('a drag started while the maths below the first screen is still being typeset leaves what a fresh page shows', async ({ page, errors }) => {
