@@ -73,13 +73,20 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
     case 'toggle': {
       const input = el('input', { attrs: { type: 'checkbox', 'data-option': control.key } });
       input.addEventListener('change', () => set(control.key, input.checked));
-      store.subscribe((s) => (input.checked = Boolean(s.options[control.key])));
+      store.subscribe((s) => {
+        const checked = Boolean(s.options[control.key]);
+        if (input.checked !== checked) input.checked = checked;
+      });
       return el('label', { className: 'control' }, input, ` ${control.label}`);
     }
     case 'select': {
       const select = el('select', { attrs: { 'data-option': control.key } }, ...control.choices.map((c) => el('option', { text: c.label, attrs: { value: c.value } })));
       select.addEventListener('change', () => set(control.key, select.value));
-      store.subscribe((s) => (select.value = String(s.options[control.key])));
+      // Written only when it changes: a drag sets a state per frame, and the select is redrawn for each write.
+      store.subscribe((s) => {
+        const value = String(s.options[control.key]);
+        if (select.value !== value) select.value = value;
+      });
       return el('label', { className: 'control' }, `${control.label} `, select);
     }
     case 'text': {
@@ -100,7 +107,8 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
       input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
       store.subscribe((s) => {
         // Leave a field the student is typing in, or one showing a refused value, as it is.
-        if (document.activeElement !== input && !input.hasAttribute('aria-invalid')) input.value = control.value(s);
+        const value = control.value(s);
+        if (document.activeElement !== input && !input.hasAttribute('aria-invalid') && input.value !== value) input.value = value;
       });
       return el('label', { className: 'control control-text' }, `${control.label} `, input);
     }

@@ -60,3 +60,30 @@ test('the address bar keeps its link during a drag and holds the new state once 
   await expect(other.locator('[data-lesson="hermite"]')).toBeVisible();
   expect(await tableText(other)).toEqual(dragged);
 });
+
+test("a drag leaves the lesson's controls alone, and a change from elsewhere still reaches them", async ({ page, errors }) => {
+  void errors;
+  // Counts every write to a select's value or a checkbox's state: each redraws the control.
+  await page.addInitScript(() => {
+    const w = window as unknown as { controlWrites: number };
+    w.controlWrites = 0;
+    for (const [proto, name] of [[HTMLSelectElement.prototype, 'value'], [HTMLInputElement.prototype, 'checked']] as const) {
+      const own = Object.getOwnPropertyDescriptor(proto, name)!;
+      Object.defineProperty(proto, name, { ...own, set(value: unknown) { w.controlWrites++; own.set!.call(this, value); } });
+    }
+  });
+  await openLesson(page, 'bezier');
+  const affine = page.locator('select[data-option="transform"]');
+  const hull = page.locator('input[data-option="showHull"]');
+  const writes = () => page.evaluate(() => (window as unknown as { controlWrites: number }).controlWrites);
+  const before = await writes();
+  const [x, y] = await pressHandle(page, 'p1');
+  for (let i = 1; i <= 10; i++) await page.mouse.move(x + 5 * i, y + 3 * i);
+  await page.mouse.up();
+  expect(await writes()).toBe(before);
+  await affine.selectOption({ index: 1 });
+  await hull.uncheck();
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect(affine).toHaveValue('none');
+  await expect(hull).toBeChecked();
+});
