@@ -200,11 +200,24 @@ function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
   staleMathML.delete(el);
 }
 
+/**
+ * Entries typeset alone so far, by TeX. A drag snaps points to a grid, so the same few entries
+ * come back again and again: a copy of their nodes costs a tenth of typesetting them.
+ */
+const entryTypeset = new Map<string, readonly Element[]>();
+const ENTRIES_KEPT = 500;
+
 /** A matrix entry typeset alone: its nodes, to stand in the entry's place. */
 function entryNodes(value: Value): Element[] {
-  const scratch = document.createElement('span');
-  katex.render(value.tex, scratch, { ...OPTIONS, displayMode: false, output: 'html' });
-  return [...scratch.querySelectorAll('.katex-html > .katex-base > *, .katex-html > *:not(.katex-base)')].filter((n) => !n.classList.contains('katex-strut') && !n.classList.contains('katex-base'));
+  let nodes = entryTypeset.get(value.tex);
+  if (!nodes) {
+    const scratch = document.createElement('span');
+    katex.render(value.tex, scratch, { ...OPTIONS, displayMode: false, output: 'html' });
+    nodes = [...scratch.querySelectorAll('.katex-html > .katex-base > *, .katex-html > *:not(.katex-base)')].filter((n) => !n.classList.contains('katex-strut') && !n.classList.contains('katex-base'));
+    if (entryTypeset.size >= ENTRIES_KEPT) entryTypeset.clear();
+    entryTypeset.set(value.tex, nodes);
+  }
+  return nodes.map((node) => node.cloneNode(true) as Element);
 }
 
 /** How wide an entry typeset alone is, in ems: a text-style fraction sets its parts at 0.7, between null delimiters of 0.12. */
