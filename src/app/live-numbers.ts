@@ -61,6 +61,8 @@ interface EntryFace extends Omit<Face, 'face'> {
 }
 
 const entryFaces = new Map<HTMLElement, EntryFace>();
+/** How far an entry's face reaches past the wrapper's box, above and below, in ems. */
+const REACH = 0.35;
 const dueEntries = new Set<HTMLElement>();
 
 /**
@@ -135,10 +137,14 @@ export function holdNumbers(): void {
     line.append(...wrapper.children);
     const face = document.createElement('span');
     face.className = 'live-face';
-    // The face reaches a line's height above and below the wrapper's, so a fraction's parts
-    // stay inside it; its line is centred, so the entry sits on the wrapper's own baseline.
-    const tall = 3 * height;
-    face.style.cssText = `width:${width}px;top:${-height}px;height:${tall}px;line-height:${tall}px`;
+    // The face's line reaches REACH above and below the wrapper's, and is centred on it, so the
+    // entry sits on the wrapper's own baseline as long as nothing in it stands taller (a text
+    // fraction stands 0.14 em above). Any more, and the face would stretch the formula's block
+    // below its last row while it is held.
+    // In whole pixels: Blink places a line by whole pixels of half-leading.
+    const reach = Math.ceil(REACH * emPx);
+    const tall = height + 2 * reach;
+    face.style.cssText = `width:${width}px;top:${-reach}px;height:${tall}px;line-height:${tall}px`;
     face.append(line);
     wrapper.classList.add('live-entry');
     wrapper.replaceChildren(room, face);

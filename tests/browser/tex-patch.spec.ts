@@ -185,31 +185,36 @@ test.describe('patched formulas', () => {
     const [x, y] = await dragOnWideScreen(page, 'bezier', 'p0', [3, -2], 24);
     await expect.poll(() => page.locator('[data-view] .tex .live-entry').count()).toBeGreaterThan(1);
     await page.waitForTimeout(300);
-    /** Each entry's room and face: the text each shows (without the unseen digits of faces inside them) and where that text stands. */
+    /** Each entry's room and face: where each one's content stands, and the baseline each sets it on. */
     const entries = () =>
       page.locator('[data-view] .tex .live-entry').evaluateAll((wrappers) =>
         wrappers.map((wrapper) => {
-          const [room, line] = [wrapper.querySelector(':scope > .live-room')!, wrapper.querySelector(':scope > .live-face > span')!];
-          const shown = (node: Element) => {
-            const copy = node.cloneNode(true) as Element;
-            copy.querySelectorAll('.live-room').forEach((r) => r.remove());
-            return copy.textContent;
-          };
+          const [room, face] = [wrapper.querySelector(':scope > .live-room')!, wrapper.querySelector(':scope > .live-face')!];
+          const line = face.firstElementChild!;
           const box = (node: Node) => {
             const range = document.createRange();
             range.selectNodeContents(node);
-            const { left, top, right, bottom } = range.getBoundingClientRect();
-            return { left, top, right, bottom };
+            const { left, right } = range.getBoundingClientRect();
+            return { left, right };
           };
-          return { room: shown(room), face: shown(line), roomBox: box(room), faceBox: box(line), width: wrapper.getBoundingClientRect().width };
+          /** A box of no size on the line's baseline, after what it holds. */
+          const baseline = (node: Element) => {
+            const probe = document.createElement('span');
+            probe.style.cssText = 'display:inline-block;width:0;height:0;vertical-align:baseline';
+            node.append(probe);
+            const y = probe.getBoundingClientRect().bottom;
+            probe.remove();
+            return y;
+          };
+          const { left, right, width } = wrapper.getBoundingClientRect();
+          const faceBox = face.getBoundingClientRect();
+          return { roomBox: box(room), faceBox: box(line), width, sideways: Math.max(Math.abs(faceBox.left - left), Math.abs(faceBox.right - right)), lower: baseline(line) - baseline(room) };
         }),
       );
     const held = await entries();
-    // Where a face shows what its room holds (its first frame), the two coincide: same place, same baseline.
-    const same = held.filter((e) => e.room === e.face);
-    expect(same.length).toBeGreaterThan(0);
-    const off = same.map((e) => Math.max(...(['left', 'top', 'right', 'bottom'] as const).map((k) => Math.abs(e.roomBox[k] - e.faceBox[k]))));
-    expect(Math.max(...off)).toBeLessThan(0.05);
+    // Each face covers its room exactly, and sets the entry on the room's own baseline.
+    expect(Math.max(...held.map((e) => e.sideways))).toBeLessThan(0.05);
+    expect(Math.max(...held.map((e) => Math.abs(e.lower)))).toBeLessThan(0.05);
     // As the value changes the room keeps the widest form so far: never narrower than the face's entry.
     for (let i = 1; i <= 30; i++) await page.mouse.move(x + 72 - 5 * i, y - 48 + 3 * i);
     await page.waitForTimeout(300);
@@ -221,8 +226,14 @@ test.describe('patched formulas', () => {
     }
     const widths = held.map((e) => e.width);
     expect(later.slice(0, held.length).every((e, i) => e.width >= widths[i]! - 0.01)).toBe(true);
+    // The faces stretch no formula block in sight (held during the drag, it would grow to take
+    // them in): each is as tall as when the lift shows the same numbers.
+    const heights = () => page.locator('[data-view] .tex').evaluateAll((blocks) => blocks.map((b) => (b.closest('[aria-busy]') ? null : b.getBoundingClientRect().height)));
+    const whileHeld = await heights();
     // The x and y systems of the basis matrix.
     await expectSameTextOnLift(page, 2);
+    const lifted = await heights();
+    expect(Math.max(...whileHeld.map((h, i) => (h === null ? 0 : Math.abs(h - lifted[i]!))))).toBeLessThan(0.5);
   });
 
   test('a drag started while the maths below the first screen is still being typeset leaves what a fresh page shows', async ({ page, errors }) => {
