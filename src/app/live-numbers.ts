@@ -9,7 +9,8 @@ import { setText } from './views/registry';
  * work per move. During a drag, a number that has changed once gets a face at the start of the
  * next frame: a box of the number's own size, placed over its digits, which stay in the
  * formula unseen and keep its room. A new value only changes the face's text, and a box of
- * fixed size with `contain: strict` is laid out on its own.
+ * fixed size with `contain: strict` is laid out on its own. The face is drawn in the formula's
+ * block, not inside KaTeX's thirty nested boxes: Blink lays out a face a third as fast there.
  *
  * A matrix entry that changes form (3 ↔ −¹⁷⁄₄) is typeset alone (tex.ts); during a drag it gets
  * a face the same way, one that holds KaTeX's nodes rather than text.
@@ -21,8 +22,8 @@ import { setText } from './views/registry';
  */
 
 interface Face {
-  /** The number's digits as typeset, unseen: they keep its room. */
-  room: HTMLElement;
+  /** The formula's block (tex.ts's element), where the face is drawn. */
+  host: HTMLElement;
   face: HTMLElement;
   /** What the room holds, in ems of KaTeX_Main. */
   ems: number;
@@ -34,9 +35,12 @@ interface Face {
 const EMS: Record<string, number> = { '.': 0.27778, '+': 0.77778, '\u2212': 0.77778 };
 export const emsOf = (text: string): number => [...text].reduce((sum, c) => sum + (EMS[c] ?? 0.5), 0);
 
+/** Each number's span (its room) and its face. */
 const faces = new Map<HTMLElement, Face>();
 /** Numbers changed during this drag that have no face yet: they get one at the next frame's start. */
 const due = new Set<HTMLElement>();
+/** Formula blocks laid out anew under their faces in this frame (a room grew): their faces are placed again once the views have drawn. */
+const shifted = new Set<HTMLElement>();
 
 /** Shows `text` in a number's span (a leaf of KaTeX's output: digits, or a binary sign). */
 export function setNumber(span: HTMLElement, text: string): void {
@@ -50,14 +54,61 @@ export function setNumber(span: HTMLElement, text: string): void {
   const ems = emsOf(text);
   if (ems <= held.ems) return;
   held.ems = ems;
-  setText(held.room, text);
+  setText(span, text);
   held.face.style.width = `${ems * held.emPx}px`;
+  shifted.add(held.host);
+}
+
+/** The formula block a node of KaTeX's output is in. */
+const hostOf = (node: Element): HTMLElement | null => node.closest<HTMLElement>('[data-tex]');
+
+/**
+ * How many screen pixels a CSS pixel of `host` takes: the presentation scales its stage, and
+ * the boxes read on screen are scaled with it, while a face is sized in the host's own pixels.
+ */
+function scaleOf(host: HTMLElement, hostRect: DOMRect): number {
+  // The used width, to the fraction of a pixel (offsetWidth's whole pixels put faces 0.3 px off); boxes are border-box.
+  const ratio = hostRect.width / parseFloat(getComputedStyle(host).width);
+  return Number.isFinite(ratio) && ratio > 0 ? ratio : 1;
+}
+
+/** Where a face goes in its host: over `rect`, the number's box on screen. */
+function place(face: HTMLElement, host: HTMLElement, hostRect: DOMRect, rect: DOMRect): void {
+  const scale = scaleOf(host, hostRect);
+  face.style.left = `${(rect.left - hostRect.left) / scale - host.clientLeft + host.scrollLeft}px`;
+  face.style.top = `${(rect.top - hostRect.top) / scale - host.clientTop + host.scrollTop}px`;
+}
+
+/** Removes the faces of the numbers inside `node`, whose nodes are about to be replaced. */
+function dropFaces(node: Element): void {
+  for (const [span, { face }] of faces) {
+    if (!node.contains(span)) continue;
+    face.remove();
+    faces.delete(span);
+  }
+}
+
+/**
+ * Places the faces of the formulas laid out anew in this frame over their numbers again.
+ * Called once the views have drawn: the reads lay out what the frame would lay out anyway.
+ */
+export function placeFaces(): void {
+  if (!shifted.size) return;
+  for (const host of shifted) {
+    const hostRect = host.getBoundingClientRect();
+    for (const [span, held] of faces) if (held.host === host && span.isConnected) place(held.face, host, hostRect, span.getBoundingClientRect());
+  }
+  shifted.clear();
 }
 
 /** A matrix entry during a drag: its widest content so far keeps its room, a face shows the current one. */
-interface EntryFace extends Omit<Face, 'face'> {
+interface EntryFace {
+  /** The entry's widest form so far, unseen: it keeps the entry's room. */
+  room: HTMLElement;
   /** The line inside the face that holds the entry's nodes. */
   line: HTMLElement;
+  ems: number;
+  emPx: number;
 }
 
 const entryFaces = new Map<HTMLElement, EntryFace>();
@@ -72,9 +123,14 @@ const dueEntries = new Set<HTMLElement>();
  */
 export function setEntry(wrapper: HTMLElement, nodes: readonly Element[], ems: number): HTMLElement {
   const held = entryFaces.get(wrapper);
+  dropFaces(held?.line ?? wrapper);
   if (!held) {
     wrapper.replaceChildren(...nodes);
-    if (isPointerDown()) dueEntries.add(wrapper);
+    if (isPointerDown()) {
+      dueEntries.add(wrapper);
+      const host = hostOf(wrapper);
+      if (host) shifted.add(host);
+    }
     return wrapper;
   }
   held.line.replaceChildren(...nodes);
@@ -89,6 +145,8 @@ export function fitEntry(wrapper: HTMLElement, ems: number): void {
   held.ems = ems;
   held.room.replaceChildren(...[...held.line.children].map((node) => node.cloneNode(true)));
   held.line.parentElement!.style.width = `${ems * held.emPx}px`;
+  const host = hostOf(wrapper);
+  if (host) shifted.add(host);
 }
 
 /**
@@ -101,30 +159,38 @@ export function holdNumbers(): void {
   const spans = [...due].filter((span) => span.isConnected && !faces.has(span));
   due.clear();
   dueEntries.clear();
-  const sizes = spans.map((span) => span.getBoundingClientRect());
+  const sizes = spans.map((span) => {
+    const host = hostOf(span);
+    const { fontFamily, fontSize, fontStyle, fontWeight, color } = getComputedStyle(span);
+    return { host, hostRect: host?.getBoundingClientRect(), rect: span.getBoundingClientRect(), font: { fontFamily, fontSize, fontStyle, fontWeight, color } };
+  });
   const entrySizes = entries.map((wrapper) => {
-    const { width, height } = wrapper.getBoundingClientRect();
+    const host = hostOf(wrapper);
+    const scale = host ? scaleOf(host, host.getBoundingClientRect()) : 1;
+    const rect = wrapper.getBoundingClientRect();
+    const [width, height] = [rect.width / scale, rect.height / scale];
     const { fontSize, lineHeight } = getComputedStyle(wrapper);
     const emPx = parseFloat(fontSize);
     // Unitless, as KaTeX sets it: a fraction's smaller parts inherit the factor, not the pixels.
     return { width, height, emPx, lineHeight: lineHeight === 'normal' ? lineHeight : String(parseFloat(lineHeight) / emPx) };
   });
   spans.forEach((span, i) => {
-    const { width, height } = sizes[i]!;
+    const { host, hostRect, rect, font } = sizes[i]!;
     const text = span.textContent ?? '';
     const ems = emsOf(text);
-    if (!width || !height || !ems) return;
-    const room = document.createElement('span');
-    room.className = 'live-room';
-    room.textContent = text;
+    if (!host || !hostRect || !rect.width || !rect.height || !ems) return;
+    const scale = scaleOf(host, hostRect);
+    const [width, height] = [rect.width / scale, rect.height / scale];
     const face = document.createElement('span');
     face.className = 'live-face';
+    face.setAttribute('aria-hidden', 'true');
     face.textContent = text;
     // A line as tall as the span: its text sits on the span's own baseline.
-    face.style.cssText = `width:${width}px;height:${height}px;line-height:${height}px`;
-    span.classList.add('live');
-    span.replaceChildren(room, face);
-    faces.set(span, { room, face, ems, emPx: width / ems });
+    Object.assign(face.style, font, { width: `${width}px`, height: `${height}px`, lineHeight: `${height}px` });
+    place(face, host, hostRect, rect);
+    span.classList.add('live-room');
+    host.append(face);
+    faces.set(span, { host, face, ems, emPx: width / ems });
   });
   entries.forEach((wrapper, i) => {
     const { width, height, emPx, lineHeight } = entrySizes[i]!;
@@ -155,9 +221,11 @@ export function holdNumbers(): void {
 onPointerLift(() => {
   due.clear();
   dueEntries.clear();
+  shifted.clear();
   for (const [span, { face }] of faces) {
-    span.classList.remove('live');
+    span.classList.remove('live-room');
     span.textContent = face.textContent;
+    face.remove();
   }
   faces.clear();
   for (const [wrapper, { line }] of entryFaces) {

@@ -8,7 +8,7 @@ import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from
 import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
 import { isPointerDown, onPointerLift } from './pointer';
-import { holdNumbers } from './live-numbers';
+import { holdNumbers, placeFaces } from './live-numbers';
 import { createWaiting, isBelowFold } from './waiting';
 import { drawFirstScreen, typesetInSteps } from './tex';
 import { present } from './model/lazy';
@@ -247,6 +247,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       });
     if (first) drawFirstScreen(draw);
     else draw();
+    if (dragging) placeFaces();
     waiting.drain();
     checkOverflow();
     if (options.persist !== false) saveState(lesson.id, state);

@@ -9,16 +9,50 @@ import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
 /** A table field's text ("1.15", "-23/20") as a number. */
 const exactNumber = (text: string) => (text.includes('/') ? Number(text.split('/')[0]) / Number(text.split('/')[1]) : Number(text));
 
-/** What each formula shows (its text without the unseen digits under the faces), and whether it is current rather than waiting out of sight. */
-const seenFormulas = (page: Page) =>
-  page.locator('[data-view] .tex').evaluateAll((blocks) =>
+/**
+ * In the page: the face drawn over a number whose digits are unseen during a drag
+ * (live-numbers.ts): of the faces in its formula's block, the one whose text is centred on them.
+ */
+function faceOver(span: Element): Element | null {
+  const box = (node: Node) => {
+    const range = document.createRange();
+    range.selectNodeContents(node);
+    return range.getBoundingClientRect();
+  };
+  const r = box(span);
+  const distance = (face: Element) => {
+    const f = box(face);
+    return Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
+  };
+  const faces = [...(span.closest('[data-tex]')?.querySelectorAll(':scope > .live-face') ?? [])];
+  return faces.sort((a, b) => distance(a) - distance(b))[0] ?? null;
+}
+
+/** The numbers whose digits are unseen under faces (not an entry's room, nor copies in it). */
+function hiddenNumbers(): Element[] {
+  return [...document.querySelectorAll('[data-view] .katex-html .live-room')].filter((span) => !span.closest('.live-entry > .live-room'));
+}
+
+const lendHelpers = (page: Page) => page.evaluate(`window.faceOver = ${faceOver}; window.hiddenNumbers = ${hiddenNumbers};`);
+type Helpers = { faceOver: typeof faceOver; hiddenNumbers: typeof hiddenNumbers };
+
+/** What each formula shows (its text, with the faces' text in place of the unseen digits under them), and whether it is current rather than waiting out of sight. */
+async function seenFormulas(page: Page) {
+  await lendHelpers(page);
+  return page.locator('[data-view] .tex').evaluateAll((blocks) =>
     blocks.map((block) => {
+      const { faceOver } = window as unknown as Helpers;
       const walker = document.createTreeWalker(block.querySelector('.katex-html')!, NodeFilter.SHOW_TEXT);
       let text = '';
-      for (let node = walker.nextNode(); node; node = walker.nextNode()) if (!node.parentElement?.closest('.live-room')) text += node.textContent;
+      for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+        const room = node.parentElement?.closest('.live-room');
+        if (!room) text += node.textContent;
+        else if (!room.closest('.live-entry > .live-room')) text += faceOver(room)?.textContent ?? '?';
+      }
       return { text, current: !block.closest('[aria-busy]') };
     }),
   );
+}
 
 /** At 1920×1080, where most formulas are in sight: presses `handle` and moves it `moves` steps of `step` px; returns where it was pressed. */
 async function dragOnWideScreen(page: Page, lesson: string, handle: string, [dx, dy]: [number, number], moves: number): Promise<[number, number]> {
@@ -34,7 +68,7 @@ async function expectSameTextOnLift(page: Page, currentAtLeast: number): Promise
   const during = await seenFormulas(page);
   expect(during.filter((f) => f.current).length).toBeGreaterThanOrEqual(currentAtLeast);
   await page.mouse.up();
-  await expect(page.locator('[data-view] .live, [data-view] .live-entry, [data-view] .live-face')).toHaveCount(0);
+  await expect(page.locator('[data-view] .live-room, [data-view] .live-entry, [data-view] .live-face')).toHaveCount(0);
   const lifted = await seenFormulas(page);
   expect(lifted.map((f, i) => (during[i]!.current ? f.text : null))).toEqual(during.map((f) => (f.current ? f.text : null)));
 }
@@ -81,7 +115,8 @@ test.describe('patched formulas', () => {
       };
       requestAnimationFrame(tick);
       new MutationObserver((records) => {
-        for (const r of records) if ((r.target as Element).classList.contains('tex') && r.addedNodes.length) w.typesets.push(performance.now());
+        // A face drawn over a number during the drag (live-numbers.ts) is not a typeset.
+        for (const r of records) if ((r.target as Element).classList.contains('tex') && [...r.addedNodes].some((n) => !(n as Element).classList?.contains('live-face'))) w.typesets.push(performance.now());
       }).observe(document.querySelector('[data-view="equations"]')!, { subtree: true, childList: true });
     });
     // P0 starts at y = 0: leaving it makes a constant term appear in y(t), while x₀ changes form
@@ -150,30 +185,38 @@ test.describe('patched formulas', () => {
   test('during a drag a changed number is drawn by a face over its own room, and the lift shows plain digits reading the same', async ({ page, errors }) => {
     void errors;
     const [x, y] = await dragOnWideScreen(page, 'catmull-rom', 'p1', [4, -3], 12);
-    await expect.poll(() => page.locator('[data-view] .tex .live').count()).toBeGreaterThan(3);
-    // Each face's text stands where the number's own digits do: centred on them, on their line.
-    const misplaced = await page.locator('[data-view] .tex .live').evaluateAll((spans) => {
+    await expect.poll(() => page.locator('[data-view] .tex .live-room').count()).toBeGreaterThan(3);
+    await lendHelpers(page);
+    // Each face's text stands where the number's own digits do: centred on them, on their line;
+    // and each face is over one number.
+    const placed = await page.evaluate(() => {
+      const { faceOver, hiddenNumbers } = window as unknown as Helpers;
       const box = (node: Node) => {
         const range = document.createRange();
         range.selectNodeContents(node);
         return range.getBoundingClientRect();
       };
-      return spans.flatMap((span) => {
-        const [room, face] = [span.querySelector('.live-room')!, span.querySelector('.live-face')!];
-        const [r, f] = [box(room), box(face)];
+      const numbers = hiddenNumbers();
+      const misplaced = numbers.flatMap((span) => {
+        const face = faceOver(span);
+        if (!face) return [`${span.textContent}: no face`];
+        const [r, f] = [box(span), box(face)];
         const off = Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
-        return off > 0.05 ? [`${room.textContent} → ${face.textContent}: ${off.toFixed(2)} px`] : [];
+        return off > 0.05 ? [`${span.textContent} → ${face.textContent}: ${off.toFixed(2)} px`] : [];
       });
+      return { misplaced, numbers: numbers.length, faces: new Set(numbers.map(faceOver)).size, all: document.querySelectorAll('[data-view] [data-tex] > .live-face').length };
     });
-    expect(misplaced).toEqual([]);
+    expect(placed.misplaced).toEqual([]);
+    expect(placed.faces).toBe(placed.numbers);
+    expect(placed.all).toBe(placed.numbers);
     // A room grows when a value needs more of it, and never shrinks while the pointer is down.
-    await page.locator('[data-view] .tex .live').evaluateAll((spans) => {
-      (window as unknown as { rooms: Map<Element, number> }).rooms = new Map(spans.map((s) => [s, s.getBoundingClientRect().width]));
+    await page.evaluate(() => {
+      (window as unknown as { rooms: Map<Element, number> }).rooms = new Map((window as unknown as Helpers).hiddenNumbers().map((s) => [s, s.getBoundingClientRect().width]));
     });
     for (let i = 1; i <= 12; i++) await page.mouse.move(x + 48 - 7 * i, y - 36 + 5 * i);
     // Still pressed, the page catches up with the last move (fresh typesets go one per frame).
     await page.waitForTimeout(300);
-    const shrunk = await page.evaluate(() => [...(window as unknown as { rooms: Map<Element, number> }).rooms].filter(([s, w]) => s.isConnected && s.classList.contains('live') && s.getBoundingClientRect().width < w - 0.01).length);
+    const shrunk = await page.evaluate(() => [...(window as unknown as { rooms: Map<Element, number> }).rooms].filter(([s, w]) => s.isConnected && s.classList.contains('live-room') && s.getBoundingClientRect().width < w - 0.01).length);
     expect(shrunk).toBe(0);
     await expectSameTextOnLift(page, 3);
   });
