@@ -54,8 +54,9 @@ export function createSizeHold(): SizeHold {
       // costs one read a frame.
       const fresh = panels.filter((panel) => !held.has(panel)).map((panel) => {
         const inside = [...panel.querySelectorAll(HELD_INSIDE)].filter(holdable).reverse();
-        // The exact height, not offsetHeight's whole pixels: a box rounded down or up moves what follows it.
-        return [panel, [...inside, panel].map((box) => ({ box, height: box.getBoundingClientRect().height, fits: box.scrollHeight }))] as const;
+        // The exact height, not offsetHeight's whole pixels (a box rounded down or up moves what
+        // follows it), and in the box's own pixels, not the screen's: the presentation scales its stage.
+        return [panel, [...inside, panel].map((box) => ({ box, height: parseFloat(getComputedStyle(box).height), fits: box.scrollHeight }))] as const;
       });
       const growth = [...held.values()].map((boxes) => boxes.map((held) => [held, held.box.scrollHeight - held.fits] as const));
       for (const [panel, boxes] of fresh) {

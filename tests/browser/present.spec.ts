@@ -1,4 +1,4 @@
-import { expect, openLesson, test } from './fixtures';
+import { expect, openLesson, pressHandle, test } from './fixtures';
 
 test.describe('presentation mode', () => {
   test('P enters, clicker keys step through Hermite, the URL follows, back restores, Esc leaves', async ({ page, errors }) => {
@@ -78,6 +78,46 @@ test.describe('presentation mode', () => {
     await expect(notes.locator('[data-role="notes-text"]')).toContainText('Differentiate');
     await notes.getByRole('button', { name: 'Next →' }).click();
     await expect(page).toHaveURL(/#\/hermite\/3$/);
+  });
+
+  test('a drag on a scaled slide moves nothing else on it, and draws the changing numbers in place', async ({ page, errors }) => {
+    void errors;
+    // 1920×1080 scales the 1280×720 stage by 1.5: boxes read on screen are 1.5 times their own size.
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openLesson(page, 'hermite');
+    await page.keyboard.press('p');
+    await page.keyboard.press('PageDown');
+    await expect(page).toHaveURL(/#\/hermite\/2$/);
+    const equations = page.locator('[data-view="equations"]');
+    await expect(equations).toBeVisible();
+    const layout = () => page.locator('.panel-title, [data-view] .tex').evaluateAll((nodes) => nodes.map((n) => Math.round(n.getBoundingClientRect().top * 10) / 10));
+    const still = await layout();
+    const [x, y] = await pressHandle(page, 'p1');
+    for (let i = 1; i <= 12; i++) await page.mouse.move(x + 4 * i, y - 3 * i);
+    await expect.poll(() => page.locator('[data-view] .katex-html .live-room').count()).toBeGreaterThan(1);
+    await page.waitForTimeout(300);
+    // Held during the drag, every panel and formula keeps its place (they were held 1.5 times too tall).
+    expect(await layout()).toEqual(still);
+    // Each face sits on the digits it stands for (it was sized and placed in screen pixels).
+    const off = await page.evaluate(() => {
+      const box = (node: Node) => {
+        const range = document.createRange();
+        range.selectNodeContents(node);
+        return range.getBoundingClientRect();
+      };
+      const numbers = [...document.querySelectorAll('[data-view] .katex-html .live-room')].filter((span) => span.getClientRects().length > 0 && !span.closest('.live-entry > .live-room'));
+      return numbers.map((span) => {
+        const r = box(span);
+        const faces = [...span.closest('[data-tex]')!.querySelectorAll(':scope > .live-face')].map((face) => {
+          const f = box(face);
+          return Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
+        });
+        return Math.min(...faces);
+      });
+    });
+    expect(Math.max(...off)).toBeLessThan(0.1);
+    await page.mouse.up();
+    await expect(page.locator('[data-view] .live-face')).toHaveCount(0);
   });
 });
 
