@@ -62,21 +62,39 @@ export function setNumber(span: HTMLElement, text: string): void {
 /** The formula block a node of KaTeX's output is in. */
 const hostOf = (node: Element): HTMLElement | null => node.closest<HTMLElement>('[data-tex]');
 
+/** Where a host's own pixels start on screen, and how many screen pixels each one takes. */
+interface Origin {
+  x: number;
+  y: number;
+  scale: number;
+}
+
 /**
- * How many screen pixels a CSS pixel of `host` takes: the presentation scales its stage, and
- * the boxes read on screen are scaled with it, while a face is sized in the host's own pixels.
+ * A host's origin for its faces: inside its border, scrolled with it, and scaled as the
+ * presentation scales its stage (boxes are read on screen, faces are sized in the host's own pixels).
  */
-function scaleOf(host: HTMLElement, hostRect: DOMRect): number {
+function originOf(host: HTMLElement): Origin {
+  const rect = host.getBoundingClientRect();
   // The used width, to the fraction of a pixel (offsetWidth's whole pixels put faces 0.3 px off); boxes are border-box.
-  const ratio = hostRect.width / parseFloat(getComputedStyle(host).width);
-  return Number.isFinite(ratio) && ratio > 0 ? ratio : 1;
+  const ratio = rect.width / parseFloat(getComputedStyle(host).width);
+  const scale = Number.isFinite(ratio) && ratio > 0 ? ratio : 1;
+  return { x: rect.left + (host.clientLeft - host.scrollLeft) * scale, y: rect.top + (host.clientTop - host.scrollTop) * scale, scale };
+}
+
+/** Each host's origin, read once: a read after a write would lay the page out again. */
+function originsOf(): (host: HTMLElement) => Origin {
+  const origins = new Map<HTMLElement, Origin>();
+  return (host) => {
+    let origin = origins.get(host);
+    if (!origin) origins.set(host, (origin = originOf(host)));
+    return origin;
+  };
 }
 
 /** Where a face goes in its host: over `rect`, the number's box on screen. */
-function place(face: HTMLElement, host: HTMLElement, hostRect: DOMRect, rect: DOMRect): void {
-  const scale = scaleOf(host, hostRect);
-  face.style.left = `${(rect.left - hostRect.left) / scale - host.clientLeft + host.scrollLeft}px`;
-  face.style.top = `${(rect.top - hostRect.top) / scale - host.clientTop + host.scrollTop}px`;
+function place(face: HTMLElement, origin: Origin, rect: DOMRect): void {
+  face.style.left = `${(rect.left - origin.x) / origin.scale}px`;
+  face.style.top = `${(rect.top - origin.y) / origin.scale}px`;
 }
 
 /** Removes the faces of the numbers inside `node`, whose nodes are about to be replaced. */
@@ -94,11 +112,10 @@ function dropFaces(node: Element): void {
  */
 export function placeFaces(): void {
   if (!shifted.size) return;
-  for (const host of shifted) {
-    const hostRect = host.getBoundingClientRect();
-    for (const [span, held] of faces) if (held.host === host && span.isConnected) place(held.face, host, hostRect, span.getBoundingClientRect());
-  }
+  const origin = originsOf();
+  const moves = [...faces].filter(([span, held]) => shifted.has(held.host) && span.isConnected).map(([span, { host, face }]) => [face, origin(host), span.getBoundingClientRect()] as const);
   shifted.clear();
+  for (const [face, from, rect] of moves) place(face, from, rect);
 }
 
 /** A matrix entry during a drag: its widest content so far keeps its room, a face shows the current one. */
@@ -159,14 +176,15 @@ export function holdNumbers(): void {
   const spans = [...due].filter((span) => span.isConnected && !faces.has(span));
   due.clear();
   dueEntries.clear();
+  const origin = originsOf();
   const sizes = spans.map((span) => {
     const host = hostOf(span);
     const { fontFamily, fontSize, fontStyle, fontWeight, color } = getComputedStyle(span);
-    return { host, hostRect: host?.getBoundingClientRect(), rect: span.getBoundingClientRect(), font: { fontFamily, fontSize, fontStyle, fontWeight, color } };
+    return { host, origin: host && origin(host), rect: span.getBoundingClientRect(), font: { fontFamily, fontSize, fontStyle, fontWeight, color } };
   });
   const entrySizes = entries.map((wrapper) => {
     const host = hostOf(wrapper);
-    const scale = host ? scaleOf(host, host.getBoundingClientRect()) : 1;
+    const scale = host ? origin(host).scale : 1;
     const rect = wrapper.getBoundingClientRect();
     const [width, height] = [rect.width / scale, rect.height / scale];
     const { fontSize, lineHeight } = getComputedStyle(wrapper);
@@ -175,19 +193,18 @@ export function holdNumbers(): void {
     return { width, height, emPx, lineHeight: lineHeight === 'normal' ? lineHeight : String(parseFloat(lineHeight) / emPx) };
   });
   spans.forEach((span, i) => {
-    const { host, hostRect, rect, font } = sizes[i]!;
+    const { host, origin: from, rect, font } = sizes[i]!;
     const text = span.textContent ?? '';
     const ems = emsOf(text);
-    if (!host || !hostRect || !rect.width || !rect.height || !ems) return;
-    const scale = scaleOf(host, hostRect);
-    const [width, height] = [rect.width / scale, rect.height / scale];
+    if (!host || !from || !rect.width || !rect.height || !ems) return;
+    const [width, height] = [rect.width / from.scale, rect.height / from.scale];
     const face = document.createElement('span');
     face.className = 'live-face';
     face.setAttribute('aria-hidden', 'true');
     face.textContent = text;
     // A line as tall as the span: its text sits on the span's own baseline.
     Object.assign(face.style, font, { width: `${width}px`, height: `${height}px`, lineHeight: `${height}px` });
-    place(face, host, hostRect, rect);
+    place(face, from, rect);
     span.classList.add('live-room');
     host.append(face);
     faces.set(span, { host, face, ems, emPx: width / ems });
