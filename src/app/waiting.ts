@@ -13,12 +13,14 @@ import { afterNextFrame, inNextTask } from './tasks';
 
 export interface WaitingView {
   panel: HTMLElement;
+  /** The part of the panel whose being in sight counts (the panel itself unless given): a table whose caption alone shows is out of sight. */
+  sight?: HTMLElement;
   /** Brings the view up to date with the last good state. */
   refresh(): void;
 }
 
 export interface Waiting<V extends WaitingView> {
-  /** Whether the panel is out of sight (as the last intersection report said). */
+  /** Whether a view's panel (or its `sight`) is out of sight, as the last intersection report said. */
   isOffscreen(panel: HTMLElement): boolean;
   wait(view: V): void;
   /** Brings the view up to date now. */
@@ -47,7 +49,7 @@ export function createWaiting<V extends WaitingView>(views: readonly V[], inStep
     view.refresh();
   };
   const catchUp = (all: boolean) => {
-    for (const view of [...waiting]) if (all || !offscreen.has(view.panel)) show(view);
+    for (const view of [...waiting]) if (all || !offscreen.has(view.sight ?? view.panel)) show(view);
   };
   const step = () => {
     cancelStep = null;
@@ -63,7 +65,7 @@ export function createWaiting<V extends WaitingView>(views: readonly V[], inStep
     }
     catchUp(false);
   });
-  for (const { panel } of views) visibility.observe(panel);
+  for (const { panel, sight } of views) visibility.observe(sight ?? panel);
   const beforePrint = () => catchUp(true);
   window.addEventListener('beforeprint', beforePrint);
   return {

@@ -85,6 +85,25 @@ test.describe('Catmull-Rom lesson', () => {
 });
 
 test.describe('Bézier lesson', () => {
+  test('during a drag the table waits while only its caption is in sight', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openLesson(page, 'bezier');
+    const table = page.locator('[data-view="curve"] .point-table');
+    // The premise at this size: the caption shows below the plot, the fields do not.
+    const [caption, field] = await Promise.all([table.locator('caption'), table.locator('input').first()].map((n) => n.evaluate((node) => node.getBoundingClientRect().top)));
+    expect(caption).toBeLessThan(1080);
+    expect(field).toBeGreaterThanOrEqual(1080);
+    const start = await tableText(page);
+    const [x, y] = await pressHandle(page, 'p1');
+    for (let i = 1; i <= 6; i++) await page.mouse.move(x + 9 * i, y + 6 * i);
+    await expect(table).toHaveAttribute('aria-busy', 'true');
+    expect(await tableText(page)).toEqual(start);
+    await page.mouse.up();
+    await expect(table).not.toHaveAttribute('aria-busy');
+    expect((await tableText(page))[1]).not.toEqual(start[1]);
+  });
+
   test('the properties hold live, including affine invariance', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'bezier');

@@ -80,6 +80,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   tRow.append(tLabel, play);
 
   const tableWrap = el('div', { className: 'point-table' });
+  // The table keeps its elements: its body is watched for being in sight while a handle is dragged.
+  const tableHead = el('thead');
+  const tableBody = el('tbody');
+  const coords = el('table', { className: 'coords' }, el('caption', { text: 'Exact values (type a number or a fraction such as -1/2)' }), tableHead, tableBody);
   // The readout is a block of its own, not an item of the row: its text changes every drag
   // frame, and a block directly in the panel is laid out on its own then (app/hold.ts).
   root.append(figure, tRow, tReadout, tableWrap);
@@ -371,12 +375,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       tableInputs.clear();
       tableValues.clear();
       tableRows.length = 0;
-      const table = el('table', { className: 'coords' });
-      const caption = el('caption', { text: 'Exact values (type a number or a fraction such as -1/2)' });
-      const head = el('tr', {}, el('th', { text: 'entry', attrs: { scope: 'col' } }), ...Array.from({ length: dim }, (_, k) => el('th', { text: AXIS_NAMES[k]!, attrs: { scope: 'col' } })));
-      table.append(caption, el('thead', {}, head));
-      const body = el('tbody');
-      labels.forEach((label, row) => {
+      tableHead.replaceChildren(el('tr', {}, el('th', { text: 'entry', attrs: { scope: 'col' } }), ...Array.from({ length: dim }, (_, k) => el('th', { text: AXIS_NAMES[k]!, attrs: { scope: 'col' } }))));
+      const rows = labels.map((label, row) => {
         const tr = el('tr', {}, el('th', { text: label, attrs: { scope: 'row' } }));
         for (let k = 0; k < dim; k++) {
           const input = el('input', { attrs: { type: 'text', inputmode: 'decimal', 'aria-label': `${label} ${AXIS_NAMES[k]}`, 'data-row': String(row), 'data-axis': String(k), spellcheck: 'false' } });
@@ -391,11 +391,11 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
           tableInputs.set(`${row}:${k}`, input);
           tr.append(cell);
         }
-        body.append(tr);
         tableRows.push(tr);
+        return tr;
       });
-      table.append(body);
-      tableWrap.replaceChildren(table);
+      tableBody.replaceChildren(...rows);
+      if (!coords.isConnected) tableWrap.append(coords);
     }
     tableRows.forEach((tr, row) => setAttr(tr, 'class', geometryClass(rowColor(row))));
     state.points.forEach((p, row) =>
@@ -415,7 +415,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   /** During a drag the table below the plot waits while out of sight, as panels do (waiting.ts): its fields would be laid out for no one. */
   let tableState = ctx.getState();
-  const table = { panel: tableWrap, refresh: () => drawTable(tableState) };
+  // Its fields, not its caption: at 1920×1080 the caption alone shows below the plot.
+  const table = { panel: tableWrap, sight: tableBody, refresh: () => drawTable(tableState) };
   const tableWaiting = createWaiting([table]);
 
   function commitField(input: HTMLInputElement, row: number, axis: number) {
@@ -494,7 +495,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawMarker(scene);
       drawHandles(scene);
       tableState = state;
-      if (pointer.isDragging() && tableWaiting.isOffscreen(tableWrap)) tableWaiting.wait(table);
+      if (pointer.isDragging() && tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
       else tableWaiting.show(table);
       drawReadouts(scene.readouts ?? []);
       drawLegend(scene);
