@@ -39,7 +39,7 @@ export const emsOf = (text: string): number => [...text].reduce((sum, c) => sum 
 const faces = new Map<HTMLElement, Face>();
 /** Numbers changed during this drag that have no face yet: they get one at the next frame's start. */
 const due = new Set<HTMLElement>();
-/** Formula blocks laid out anew under their faces in this frame (a room grew): their faces are placed again once the views have drawn. */
+/** Formula blocks laid out anew under their faces in this frame (a room grew, an entry was swapped in): their faces are placed again once the views have drawn. */
 const shifted = new Set<HTMLElement>();
 
 /** Shows `text` in a number's span (a leaf of KaTeX's output: digits, or a binary sign). */
