@@ -86,6 +86,8 @@ test.describe('presentation mode', () => {
     await page.setViewportSize({ width: 1920, height: 1080 });
     await openLesson(page, 'hermite');
     await page.keyboard.press('p');
+    // The deck takes its keys once it shows its first step (a task after the address changes).
+    await expect(page.locator('[data-role="step"]')).toContainText('1 / 7');
     await page.keyboard.press('PageDown');
     await expect(page).toHaveURL(/#\/hermite\/2$/);
     const equations = page.locator('[data-view="equations"]');
