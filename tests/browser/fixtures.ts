@@ -106,3 +106,32 @@ export async function tableText(page: Page): Promise<string[][]> {
 export async function tablePoints(page: Page): Promise<number[][]> {
   return (await tableText(page)).map((row) => row.map(Number));
 }
+
+/**
+ * In the page: how far a face (live-numbers.ts) stands from the unseen digits of `span`: the
+ * largest of the gaps between their centres, their tops and their heights, in pixels.
+ */
+function faceOffset(span: Element, face: Element): number {
+  const box = (node: Node) => {
+    const range = document.createRange();
+    range.selectNodeContents(node);
+    return range.getBoundingClientRect();
+  };
+  const [r, f] = [box(span), box(face)];
+  return Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
+}
+
+/** In the page: of the faces in a number's formula block, the one over its digits (the nearest). */
+function faceOver(span: Element): Element | null {
+  const faces = [...(span.closest('[data-tex]')?.querySelectorAll(':scope > .live-face') ?? [])];
+  return faces.sort((a, b) => faceOffset(span, a) - faceOffset(span, b))[0] ?? null;
+}
+
+/** In the page: the numbers whose digits are unseen under faces (not an entry's room, nor copies in it). */
+function hiddenNumbers(): Element[] {
+  return [...document.querySelectorAll('[data-view] .katex-html .live-room')].filter((span) => !span.closest('.live-entry > .live-room'));
+}
+
+/** Puts the face helpers above on the page's window, for the tests' page functions. */
+export const lendFaceHelpers = (page: Page) => page.evaluate(`window.faceOffset = ${faceOffset}; window.faceOver = ${faceOver}; window.hiddenNumbers = ${hiddenNumbers};`);
+export type FaceHelpers = { faceOffset: typeof faceOffset; faceOver: typeof faceOver; hiddenNumbers: typeof hiddenNumbers };

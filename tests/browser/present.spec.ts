@@ -1,4 +1,4 @@
-import { expect, openLesson, pressHandle, test } from './fixtures';
+import { expect, lendFaceHelpers, openLesson, pressHandle, test, type FaceHelpers } from './fixtures';
 
 test.describe('presentation mode', () => {
   test('P enters, clicker keys step through Hermite, the URL follows, back restores, Esc leaves', async ({ page, errors }) => {
@@ -101,21 +101,15 @@ test.describe('presentation mode', () => {
     // Held during the drag, every panel and formula keeps its place (they were held 1.5 times too tall).
     expect(await layout()).toEqual(still);
     // Each face sits on the digits it stands for (it was sized and placed in screen pixels).
+    await lendFaceHelpers(page);
     const off = await page.evaluate(() => {
-      const box = (node: Node) => {
-        const range = document.createRange();
-        range.selectNodeContents(node);
-        return range.getBoundingClientRect();
-      };
-      const numbers = [...document.querySelectorAll('[data-view] .katex-html .live-room')].filter((span) => span.getClientRects().length > 0 && !span.closest('.live-entry > .live-room'));
-      return numbers.map((span) => {
-        const r = box(span);
-        const faces = [...span.closest('[data-tex]')!.querySelectorAll(':scope > .live-face')].map((face) => {
-          const f = box(face);
-          return Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
+      const { faceOver, faceOffset, hiddenNumbers } = window as unknown as FaceHelpers;
+      return hiddenNumbers()
+        .filter((span) => span.getClientRects().length > 0)
+        .map((span) => {
+          const face = faceOver(span);
+          return face ? faceOffset(span, face) : Infinity;
         });
-        return Math.min(...faces);
-      });
     });
     expect(Math.max(...off)).toBeLessThan(0.1);
     await page.mouse.up();

@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
+import { expect, lendFaceHelpers, openLesson, pressHandle, tableText, test, type FaceHelpers } from './fixtures';
 
 /**
  * Formulas whose numbers change are patched in place (src/app/tex.ts) rather than typeset
@@ -9,39 +9,12 @@ import { expect, openLesson, pressHandle, tableText, test } from './fixtures';
 /** A table field's text ("1.15", "-23/20") as a number. */
 const exactNumber = (text: string) => (text.includes('/') ? Number(text.split('/')[0]) / Number(text.split('/')[1]) : Number(text));
 
-/**
- * In the page: the face drawn over a number whose digits are unseen during a drag
- * (live-numbers.ts): of the faces in its formula's block, the one whose text is centred on them.
- */
-function faceOver(span: Element): Element | null {
-  const box = (node: Node) => {
-    const range = document.createRange();
-    range.selectNodeContents(node);
-    return range.getBoundingClientRect();
-  };
-  const r = box(span);
-  const distance = (face: Element) => {
-    const f = box(face);
-    return Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
-  };
-  const faces = [...(span.closest('[data-tex]')?.querySelectorAll(':scope > .live-face') ?? [])];
-  return faces.sort((a, b) => distance(a) - distance(b))[0] ?? null;
-}
-
-/** The numbers whose digits are unseen under faces (not an entry's room, nor copies in it). */
-function hiddenNumbers(): Element[] {
-  return [...document.querySelectorAll('[data-view] .katex-html .live-room')].filter((span) => !span.closest('.live-entry > .live-room'));
-}
-
-const lendHelpers = (page: Page) => page.evaluate(`window.faceOver = ${faceOver}; window.hiddenNumbers = ${hiddenNumbers};`);
-type Helpers = { faceOver: typeof faceOver; hiddenNumbers: typeof hiddenNumbers };
-
 /** What each formula shows (its text, with the faces' text in place of the unseen digits under them), and whether it is current rather than waiting out of sight. */
 async function seenFormulas(page: Page) {
-  await lendHelpers(page);
+  await lendFaceHelpers(page);
   return page.locator('[data-view] .tex').evaluateAll((blocks) =>
     blocks.map((block) => {
-      const { faceOver } = window as unknown as Helpers;
+      const { faceOver } = window as unknown as FaceHelpers;
       const walker = document.createTreeWalker(block.querySelector('.katex-html')!, NodeFilter.SHOW_TEXT);
       let text = '';
       for (let node = walker.nextNode(); node; node = walker.nextNode()) {
@@ -186,22 +159,16 @@ test.describe('patched formulas', () => {
     void errors;
     const [x, y] = await dragOnWideScreen(page, 'catmull-rom', 'p1', [4, -3], 12);
     await expect.poll(() => page.locator('[data-view] .tex .live-room').count()).toBeGreaterThan(3);
-    await lendHelpers(page);
+    await lendFaceHelpers(page);
     // Each face's text stands where the number's own digits do: centred on them, on their line;
     // and each face is over one number.
     const placed = await page.evaluate(() => {
-      const { faceOver, hiddenNumbers } = window as unknown as Helpers;
-      const box = (node: Node) => {
-        const range = document.createRange();
-        range.selectNodeContents(node);
-        return range.getBoundingClientRect();
-      };
+      const { faceOver, faceOffset, hiddenNumbers } = window as unknown as FaceHelpers;
       const numbers = hiddenNumbers();
       const misplaced = numbers.flatMap((span) => {
         const face = faceOver(span);
         if (!face) return [`${span.textContent}: no face`];
-        const [r, f] = [box(span), box(face)];
-        const off = Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
+        const off = faceOffset(span, face);
         return off > 0.05 ? [`${span.textContent} → ${face.textContent}: ${off.toFixed(2)} px`] : [];
       });
       return { misplaced, numbers: numbers.length, faces: new Set(numbers.map(faceOver)).size, all: document.querySelectorAll('[data-view] [data-tex] > .live-face').length };
@@ -211,7 +178,7 @@ test.describe('patched formulas', () => {
     expect(placed.all).toBe(placed.numbers);
     // A room grows when a value needs more of it, and never shrinks while the pointer is down.
     await page.evaluate(() => {
-      (window as unknown as { rooms: Map<Element, number> }).rooms = new Map((window as unknown as Helpers).hiddenNumbers().map((s) => [s, s.getBoundingClientRect().width]));
+      (window as unknown as { rooms: Map<Element, number> }).rooms = new Map((window as unknown as FaceHelpers).hiddenNumbers().map((s) => [s, s.getBoundingClientRect().width]));
     });
     for (let i = 1; i <= 12; i++) await page.mouse.move(x + 48 - 7 * i, y - 36 + 5 * i);
     // Still pressed, the page catches up with the last move (fresh typesets go one per frame).
