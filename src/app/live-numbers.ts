@@ -151,14 +151,16 @@ export function setEntry(wrapper: HTMLElement, nodes: readonly Element[], ems: n
     return wrapper;
   }
   held.line.replaceChildren(...nodes);
-  fitEntry(wrapper, ems);
+  fitEntry(wrapper, () => ems);
   return held.line;
 }
 
-/** Grows an entry's room, if it has a face, to `ems`: what its face now shows. */
-export function fitEntry(wrapper: HTMLElement, ems: number): void {
+/** Grows an entry's room, if it has a face, to what its face now shows (`ems` wide, asked only then). */
+export function fitEntry(wrapper: HTMLElement, emsOfShown: () => number): void {
   const held = entryFaces.get(wrapper);
-  if (!held || ems <= held.ems) return;
+  if (!held) return;
+  const ems = emsOfShown();
+  if (ems <= held.ems) return;
   held.ems = ems;
   held.room.replaceChildren(...[...held.line.children].map((node) => node.cloneNode(true)));
   held.line.parentElement!.style.width = `${ems * held.emPx}px`;

@@ -237,7 +237,7 @@ function patch(last: Typeset, values: Value[]): boolean {
     const { value, slot } = change;
     if (digitsOnly(change)) {
       value.digits.forEach((d, k) => setNumber(slot.digits![k]!, d));
-      if (value.entry) fitEntry(slot.wrapper, entryEms(value));
+      if (value.entry) fitEntry(slot.wrapper, () => entryEms(value));
     } else {
       slot.digits = digitSpans(setEntry(slot.wrapper, entryNodes(value), entryEms(value)), value);
     }
