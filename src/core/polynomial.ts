@@ -98,15 +98,18 @@ interface TermStyle {
   monomial(variable: string, power: number): string;
 }
 
-const TEX_STYLE: TermStyle = {
-  coefficient: (abs) => abs.toTeX(),
-  monomial: (v, p) => (p === 1 ? v : `${v}^{${p}}`),
-};
+/** How a coefficient that is not whole is written: `\frac{9}{4}`, or `2.25` when its decimal ends (a fraction otherwise). */
+export type Numbers = 'fractions' | 'decimals';
 
-const TEXT_STYLE: TermStyle = {
-  coefficient: (abs) => (abs.isInteger() ? abs.toString() : `${abs} `),
+const texStyle = (numbers: Numbers): TermStyle => ({
+  coefficient: (abs) => (numbers === 'decimals' ? abs.toDecimal() : null) ?? abs.toTeX(),
+  monomial: (v, p) => (p === 1 ? v : `${v}^{${p}}`),
+});
+
+const textStyle = (numbers: Numbers): TermStyle => ({
+  coefficient: (abs) => (abs.isInteger() ? abs.toString() : ((numbers === 'decimals' ? abs.toDecimal() : null) ?? `${abs} `)),
   monomial: (v, p) => (p === 1 ? v : `${v}^${p}`),
-};
+});
 
 function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
   const n = p.length - 1;
@@ -126,14 +129,14 @@ function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
 }
 
 /**
- * TeX such as `3t^{3} - 5t^{2} + t + 3` or `\frac{1}{2}t^{2} - \frac{1}{2}t + 1`;
- * zero terms are left out and unit coefficients are not written.
+ * TeX such as `3t^{3} - 5t^{2} + t + 3` or `\frac{1}{2}t^{2} - \frac{1}{2}t + 1`
+ * (`0.5t^{2} - 0.5t + 1` with decimals); zero terms are left out and unit coefficients are not written.
  */
-export function polyToTeX(p: ExactPoly, variable = 't'): string {
-  return formatPoly(p, variable, TEX_STYLE);
+export function polyToTeX(p: ExactPoly, variable = 't', numbers: Numbers = 'fractions'): string {
+  return formatPoly(p, variable, texStyle(numbers));
 }
 
 /** Plain-text form for screen readers and text alternatives: `3t^3 - 5t^2 + t + 3`. */
-export function polyToText(p: ExactPoly, variable = 't'): string {
-  return formatPoly(p, variable, TEXT_STYLE);
+export function polyToText(p: ExactPoly, variable = 't', numbers: Numbers = 'fractions'): string {
+  return formatPoly(p, variable, textStyle(numbers));
 }

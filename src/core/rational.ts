@@ -71,6 +71,24 @@ export class Rational {
   toString(): string {
     return this.den === 1n ? this.num.toString() : `${this.num}/${this.den}`;
   }
+  /**
+   * The exact decimal, `"-0.25"`, `"4.6225"`; null when it never ends (a denominator with a
+   * prime other than 2 or 5, as for 1/3).
+   */
+  toDecimal(): string | null {
+    let twos = 0;
+    let fives = 0;
+    let rest = this.den;
+    while (rest % 2n === 0n) [rest, twos] = [rest / 2n, twos + 1];
+    while (rest % 5n === 0n) [rest, fives] = [rest / 5n, fives + 1];
+    if (rest !== 1n) return null;
+    const places = Math.max(twos, fives);
+    const abs = this.num < 0n ? -this.num : this.num;
+    const digits = ((abs * 10n ** BigInt(places)) / this.den).toString().padStart(places + 1, '0');
+    const whole = digits.slice(0, digits.length - places);
+    const fraction = places ? `.${digits.slice(digits.length - places)}` : '';
+    return `${this.num < 0n ? '-' : ''}${whole}${fraction}`;
+  }
   /** `"3"`, `"-\frac{1}{2}"`. */
   toTeX(): string {
     if (this.den === 1n) return this.num.toString();

@@ -70,7 +70,30 @@ test.describe('Three ways to write a curve', () => {
     await page.keyboard.press('ArrowRight');
     await expect(handle).toHaveAttribute('aria-valuetext', 'Q: x 2.1, y 0');
     await expect(page.getByRole('textbox', { name: 'Q, on the circle x' })).toHaveValue('2.1');
-    await expect(page.locator('[data-view="equations"] .tex').nth(1)).toHaveAttribute('data-tex', /x\^\{2\} \+ y\^\{2\} - \\frac\{441\}\{100\} = 0/);
+    await expect(page.locator('[data-view="equations"] .tex').nth(1)).toHaveAttribute('data-tex', /x\^\{2\} \+ y\^\{2\} - 4\.41 = 0/);
+  });
+
+  test('coefficients made from P read as decimals, keep their form as P moves, and k stays an exact fraction', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'representations');
+    const formulas = page.locator('[data-view="equations"] .tex');
+    // A mark on each form's typeset output tells a patched formula from one typeset afresh.
+    type Marked = Element & { marked?: boolean };
+    const mark = () => formulas.evaluateAll((els) => els.forEach((el) => ((el.querySelector('.katex') as Marked).marked = true)));
+    const stillMarked = () => formulas.evaluateAll((els) => els.map((el) => Boolean((el.querySelector('.katex') as Marked | null)?.marked)));
+    const handle = page.locator('[data-view="curve"] .handle[data-id="P"]');
+    await expect(formulas.nth(2)).toHaveAttribute('data-tex', /x = 2t,/);
+    await mark();
+    await handle.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(handle).toHaveAttribute('aria-valuetext', 'P: x 2.1, y 1');
+    await expect(formulas.nth(1)).toHaveAttribute('data-tex', /4\.41y - x\^\{2\} = 0/);
+    await expect(formulas.nth(2)).toHaveAttribute('data-tex', /x = 2\.1t,\\; y = t\^\{2\}/);
+    await expect(formulas.nth(1).locator('.katex-html')).toContainText('4.41y');
+    await expect(formulas.first()).toHaveAttribute('data-tex', /y = \\frac\{100\}\{441\}x\^\{2\}/);
+    // 2 → 2.1 changes digits only: the implicit and parametric forms are patched, not typeset again
+    // (as fractions, 4 → 441/100 changed form and was).
+    expect((await stillMarked()).slice(1)).toEqual([true, true]);
   });
 
   test('a point that fits no parabola is refused with a message and the last good curve stays', async ({ page, errors }) => {

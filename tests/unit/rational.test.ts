@@ -38,6 +38,22 @@ describe('rationals', () => {
   it('round-trips through its string', () => {
     fc.assert(fc.property(q, (a) => rational(a.toString()).equals(a)));
   });
+
+  it('writes its decimal exactly when it ends, and only then', () => {
+    const ending = fc.tuple(fc.bigInt({ min: -(10n ** 12n), max: 10n ** 12n }), fc.nat(12), fc.nat(12)).map(([n, twos, fives]) => Rational.of(n, 2n ** BigInt(twos) * 5n ** BigInt(fives)));
+    fc.assert(
+      fc.property(ending, (a) => {
+        const decimal = a.toDecimal()!;
+        expect(decimal).toMatch(/^-?\d+(\.\d*[1-9])?$/);
+        expect(rational(decimal).equals(a)).toBe(true);
+      }),
+    );
+    // Adding 1/p for a prime p other than 2 and 5 leaves p in the denominator: no decimal ends.
+    fc.assert(fc.property(ending, fc.constantFrom(3n, 7n, 11n, 13n), (a, p) => a.add(Rational.of(1n, p)).toDecimal() === null));
+    expect(rational('2.15').mul(rational('2.15')).toDecimal()).toBe('4.6225');
+    expect(Rational.of(-1n, 40n).toDecimal()).toBe('-0.025');
+    expect(Rational.of(1n, 3n).toDecimal()).toBeNull();
+  });
 });
 
 describe('polynomials', () => {
@@ -68,6 +84,8 @@ describe('polynomials', () => {
     expect(polyToText(exactPoly(['1/2', '-1/2', 1]))).toBe('1/2 t^2 - 1/2 t + 1');
     expect(polyToTeX(exactPoly([0, 0, 0]))).toBe('0');
     expect(polyToTeX(exactPoly([-1, 0, 0, 0]))).toBe('-t^{3}');
+    expect(polyToTeX(exactPoly(['1/2', '-1/3', 1]), 't', 'decimals')).toBe('0.5t^{2} - \\frac{1}{3}t + 1');
+    expect(polyToText(exactPoly(['9/4', 0]), 't', 'decimals')).toBe('2.25t');
   });
 });
 
