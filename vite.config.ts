@@ -19,8 +19,22 @@ const classicScript: Plugin = {
   },
 };
 
+/**
+ * KaTeX's stylesheet offers each of its 20 faces as woff2, woff and ttf. Every browser the app
+ * runs in takes woff2, and Blink makes a font resource for every URL when the sheet is applied:
+ * 60 of them, 20 ms of the first style pass (lagrange, traced). Only the woff2 sources stay, and
+ * the woff and ttf files are no longer shipped.
+ */
+const KATEX_CSS = /katex\/dist\/katex(\.min)?\.css/;
+const WOFF_AND_TTF = /,\s*url\([^)]*\.woff\)\s*format\("woff"\),\s*url\([^)]*\.ttf\)\s*format\("truetype"\)/g;
+const woff2Only: Plugin = {
+  name: 'spline-lab-katex-woff2-only',
+  enforce: 'pre',
+  transform: (code, id) => (KATEX_CSS.test(id) ? code.replace(WOFF_AND_TTF, '') : undefined),
+};
+
 const page = (input: string) => ({
-  plugins: [classicScript],
+  plugins: [woff2Only, classicScript],
   build: {
     target: 'es2022',
     emptyOutDir: entry === 'app',
@@ -29,6 +43,7 @@ const page = (input: string) => ({
 });
 
 const element = {
+  plugins: [woff2Only],
   build: {
     target: 'es2022',
     emptyOutDir: false,

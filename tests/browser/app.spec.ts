@@ -39,6 +39,21 @@ test('the fonts of the first formulas come with the script: no request for them,
   expect(fonts.filter((f) => /KaTeX_(Main-Regular|Math-Italic|Size1-Regular|Size2-Regular)/.test(f))).toEqual([]);
 });
 
+test('a KaTeX face not bundled with the script loads from its woff2, the only source the build keeps', async ({ page, errors }) => {
+  void errors;
+  const fonts: string[] = [];
+  page.on('requestfinished', async (r) => r.url().includes('KaTeX_') && fonts.push(`${r.url().split('/').pop()} ${(await r.response())?.status()}`));
+  await openLesson(page, 'hermite');
+  // Bold letters (\mathbf) are set in KaTeX_Main Bold, which no first screen needs.
+  const faces = await page.evaluate(async () => (await document.fonts.load('700 20px KaTeX_Main', 'x')).map((f) => `${f.family} ${f.weight} ${f.status}`));
+  expect(faces).toEqual(['KaTeX_Main 700 loaded']);
+  expect(fonts).toEqual([expect.stringMatching(/^KaTeX_Main-Bold-[\w-]+\.woff2 200$/)]);
+  // Nor does the site carry the woff and ttf copies any more.
+  const { readdirSync } = await import('node:fs');
+  const assets = readdirSync(`${process.env.DIST ?? 'dist'}/assets`);
+  expect(assets.filter((f) => /\.(woff|ttf)$/.test(f))).toEqual([]);
+});
+
 test('the address bar keeps its link during a drag and holds the new state once the pointer lifts', async ({ page, errors }) => {
   void errors;
   await openLesson(page, 'hermite');
