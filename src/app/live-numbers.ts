@@ -208,6 +208,7 @@ export function holdNumbers(): void {
     Object.assign(face.style, font, { width: `${width}px`, height: `${height}px`, lineHeight: `${height}px` });
     place(face, from, rect);
     span.classList.add('live-room');
+    if (!host.classList.contains('live-host')) host.classList.add('live-host');
     host.append(face);
     faces.set(span, { host, face, ems, emPx: width / ems });
   });

@@ -274,4 +274,22 @@ test.describe('patched formulas', () => {
     await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
     expect(await shown()).toEqual(lifted);
   });
+
+  test('no style rule selects on data-tex, which every patch rewrites (a rule on it restyled each formula block every frame)', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'catmull-rom');
+    const selectors = await page.evaluate(() => {
+      const all: string[] = [];
+      const walk = (rules: CSSRuleList) => {
+        for (const rule of rules) {
+          if (rule instanceof CSSStyleRule) all.push(rule.selectorText);
+          if ('cssRules' in rule) walk((rule as CSSGroupingRule).cssRules);
+        }
+      };
+      for (const sheet of document.styleSheets) walk(sheet.cssRules);
+      return all;
+    });
+    expect(selectors.length).toBeGreaterThan(100);
+    expect(selectors.filter((s) => s.includes('data-tex'))).toEqual([]);
+  });
 });
