@@ -19,9 +19,13 @@ import { afterNextFrame, inNextTask } from './tasks';
  *   Its row keeps its height, which differs from a fresh typeset's by at most 0.005 em;
  * - a binary + or − between terms that flips gets the other character: KaTeX sets both with the
  *   same width and spacing.
- * Anything else (a term appears or goes) is typeset afresh. The MathML that
- * screen readers use is rebuilt once the numbers have been still for a moment and no pointer
- * is down. Marking the values adds an mrow around signed numbers in the first MathML; it reads the same.
+ * Anything else (a term appears or goes) is typeset afresh.
+ *
+ * The MathML that screen readers use is built apart from what is seen: a fresh typeset makes
+ * only KaTeX's HTML, and the formula carries aria-busy until its MathML is in. Both MathML that
+ * is missing and MathML that patches left behind are built once the numbers have been still
+ * for a moment and no pointer is down, a few formulas per task. At load the MathML was a sixth
+ * of the page's work (Lagrange: 373 → 314 ms of main-thread work without it).
  */
 
 /** A number the patcher may change: "3", "-2.5", "\tfrac{61}{20}", "-\frac{1}{4}". */
@@ -56,7 +60,9 @@ interface Typeset {
 }
 
 const typeset = new WeakMap<Element, Typeset>();
+/** Formulas whose MathML is behind what they show (patched), or missing (typeset afresh). */
 const staleMathML = new Set<HTMLElement>();
+const withoutMathML = new WeakSet<HTMLElement>();
 /** How long the numbers must be still before the patched formulas' MathML is rebuilt. */
 const SETTLE_MS = 250;
 // While a pointer is down the numbers keep changing (a drag): the MathML waits until it lifts.
@@ -186,9 +192,7 @@ function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
   if (!typeset.has(el)) watchSight(el);
   el.dataset.tex = tex;
   const { shape, values, signs, marked } = valuesOf(tex);
-  katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'htmlAndMathml' });
-  const annotation = el.querySelector('annotation');
-  if (annotation) annotation.textContent = tex;
+  katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'html' });
   const wrappers = el.querySelectorAll<HTMLElement>('.katex-html [data-n]');
   let slots: Slot[] | null = wrappers.length === values.length ? [] : null;
   wrappers.forEach((wrapper) => {
@@ -197,7 +201,10 @@ function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
     else slots = null;
   });
   typeset.set(el, { tex, display, shape, values, slots, signs, signSlots: signSpans(el, signs) });
-  staleMathML.delete(el);
+  withoutMathML.add(el);
+  el.setAttribute('aria-busy', 'true');
+  staleMathML.add(el);
+  scheduleSettle();
 }
 
 /**
@@ -245,19 +252,35 @@ function patch(last: Typeset, values: Value[]): boolean {
   return true;
 }
 
-/** Rebuilds the MathML of patched formulas: screen readers read it, and no one sees it. */
+/** Builds the MathML of formulas patched or typeset afresh (screen readers read it, and no one sees it), SLICE_MS of them per task. */
 function settle(): void {
   if (isPointerDown()) return;
+  const until = performance.now() + SLICE_MS;
   for (const el of staleMathML) {
+    if (performance.now() >= until) {
+      inNextTask(settle);
+      return;
+    }
+    staleMathML.delete(el);
     const last = typeset.get(el);
-    const math = el.querySelector('.katex-mathml math');
-    if (!last || !math || !el.isConnected) continue;
+    const shown = el.querySelector('.katex');
+    if (!last || !shown || !el.isConnected) continue;
     const scratch = document.createElement('span');
     katex.render(last.tex, scratch, { ...OPTIONS, displayMode: last.display, output: 'mathml' });
     const fresh = scratch.querySelector('math');
-    if (fresh) math.replaceWith(fresh);
+    if (!fresh) continue;
+    const math = shown.querySelector(':scope > .katex-mathml > math');
+    if (math) math.replaceWith(fresh);
+    else {
+      // Where KaTeX puts it when it makes both: first in the formula, beside the HTML.
+      const wrapper = document.createElement('span');
+      wrapper.className = 'katex-mathml';
+      wrapper.append(fresh);
+      shown.prepend(wrapper);
+    }
+    withoutMathML.delete(el);
+    if (!postponed.has(el) && !queued.has(el)) el.removeAttribute('aria-busy');
   }
-  staleMathML.clear();
 }
 
 const scheduleSettle = whenQuiet(SETTLE_MS, settle);
@@ -403,7 +426,7 @@ function belowFirstScreen(belowIn: Set<Element>, panel: Element, el: HTMLElement
 
 /** The formula shows its TeX (or is about to, in this call): neither it nor a panel waiting only for it is busy. */
 function markCurrent(el: HTMLElement): void {
-  el.removeAttribute('aria-busy');
+  if (!withoutMathML.has(el)) el.removeAttribute('aria-busy');
   const panel = queued.get(el);
   if (!panel) return;
   queued.delete(el);

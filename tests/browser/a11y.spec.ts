@@ -250,6 +250,8 @@ test.describe('maths for screen readers', () => {
   test('formulas reach the accessibility tree as MathML, their letters plain rather than the italic code points they are drawn with', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'hermite');
+    // A fresh typeset shows KaTeX's HTML at once; its MathML follows in the next tasks, the formula busy until then.
+    await expect(page.locator('.tex[aria-busy]')).toHaveCount(0);
     const cdp = await page.context().newCDPSession(page);
     const { nodes } = (await cdp.send('Accessibility.getFullAXTree')) as { nodes: { nodeId: string; role?: { value: string }; name?: { value: string }; childIds?: string[] }[] };
     const byId = new Map(nodes.map((n) => [n.nodeId, n]));
@@ -263,6 +265,30 @@ test.describe('maths for screen readers', () => {
     expect(identifiers).toEqual(expect.arrayContaining(['X', 'Y', 'a', 'b', 'c', 'd', 't']));
     // Mathematical Alphanumeric Symbols (𝑋, 𝑎): what text-transform: math-auto draws a lone <mi> with.
     expect(identifiers.filter((text) => /[\u{1D400}-\u{1D7FF}]/u.test(text))).toEqual([]);
+  });
+
+  test('each formula gets the MathML of the TeX it shows once the page is still, and is busy until then', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'lagrange');
+    const formulas = page.locator('[data-tex]');
+    await expect(page.locator('[data-tex][aria-busy]')).toHaveCount(0);
+    const check = () =>
+      formulas.evaluateAll((els) =>
+        els.map((el) => {
+          const maths = el.querySelectorAll('.katex > .katex-mathml > math');
+          return { tex: (el as HTMLElement).dataset.tex, maths: maths.length, annotation: maths[0]?.querySelector('annotation')?.textContent };
+        }),
+      );
+    const all = await check();
+    expect(all.length).toBeGreaterThan(5);
+    expect(all).toEqual(all.map((f) => ({ tex: f.tex, maths: 1, annotation: f.tex })));
+    // Moved, the formulas are patched or typeset again; once still, their MathML reads the new TeX.
+    const handle = page.locator('[data-view="curve"] .handle').first();
+    await handle.focus();
+    for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowUp');
+    await expect(page.locator('[data-tex][aria-busy]')).toHaveCount(0);
+    await expect.poll(async () => (await check()).filter((f) => f.annotation !== f.tex || f.maths !== 1)).toEqual([]);
+    expect((await check()).map((f) => f.tex)).not.toEqual(all.map((f) => f.tex));
   });
 });
 

@@ -33,8 +33,9 @@ test.describe('Catmull-Rom lesson', () => {
     // The premise at this size: the x equations begin on the screen, the y equations below it.
     expect(equations.inView).toBe(true);
     expect(equations.formulas.map((f) => f.inView)).toEqual([true, false]);
-    // On the screen it is typeset; below, it waits and says so, and so does its panel.
-    expect(equations.formulas.map((f) => [f.typeset, f.busy])).toEqual([[true, false], [false, true]]);
+    // On the screen it is typeset; below, it waits and says so, and so does its panel. Both are
+    // busy for screen readers: the typeset one until its MathML follows.
+    expect(equations.formulas.map((f) => [f.typeset, f.busy])).toEqual([[true, true], [false, true]]);
     expect(equations.busy).toBe(true);
     // Just after, everything is typeset, nothing is busy, and the y equations are this segment's.
     await expect(page.locator('[data-view][aria-busy], [data-view] [aria-busy]')).toHaveCount(0);
