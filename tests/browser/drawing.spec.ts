@@ -97,4 +97,18 @@ test.describe('Drawing a curve', () => {
     const curve = await coreCurve(page);
     expect((await shown(page)).deviation).toBe(threeDigits(maxDeviation(curve, uniformParams(0, 1, 8))));
   });
+
+  test('the notes follow a moved point in place: each note keeps its node and reads the new numbers', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'drawing');
+    const notes = page.locator('[data-view="notes"] ul.notes > li');
+    const before = await notes.allTextContents();
+    expect(before.length).toBeGreaterThan(1);
+    await notes.evaluateAll((lis) => lis.forEach((li) => ((li as HTMLElement & { kept?: boolean }).kept = true)));
+    const handle = page.locator('[data-view="curve"] .handle').nth(1);
+    await handle.focus();
+    for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowUp');
+    await expect.poll(() => notes.allTextContents()).not.toEqual(before);
+    expect(await notes.evaluateAll((lis) => lis.map((li) => Boolean((li as HTMLElement & { kept?: boolean }).kept)))).toEqual(before.map(() => true));
+  });
 });

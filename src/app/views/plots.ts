@@ -286,11 +286,12 @@ function createNotes(root: HTMLElement) {
   const table = el('table', { className: 'facts' });
   const notes = el('ul', { className: 'notes' });
   root.append(badges, warning, table, notes);
-  // A drag changes the badges' details and sometimes a verdict; the list, table and notes are
-  // rebuilt only when their content changes, and each badge keeps its nodes.
+  // A drag changes the badges' details and sometimes a verdict, and the numbers in the notes; the
+  // table is rebuilt only when its content changes, and each badge and note keeps its nodes
+  // (a note built anew each frame was styled and shaped anew: Drawing rebuilt its list every move).
   const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; detail: HTMLElement }[] = [];
+  const noteNodes: HTMLLIElement[] = [];
   let tableKey = '';
-  let notesKey = '';
   return {
     update(model: LessonModel) {
       const shown = model.badges ?? [];
@@ -325,11 +326,10 @@ function createNotes(root: HTMLElement) {
       }
       tableKey = nextTable;
       setHidden(table, !model.table);
-      const nextNotes = JSON.stringify(model.notes ?? []);
-      if (nextNotes !== notesKey) {
-        notesKey = nextNotes;
-        notes.replaceChildren(...(model.notes ?? []).map((n) => el('li', { text: n })));
-      }
+      const shownNotes = model.notes ?? [];
+      while (noteNodes.length < shownNotes.length) noteNodes.push(notes.appendChild(el('li')));
+      while (noteNodes.length > shownNotes.length) noteNodes.pop()!.remove();
+      shownNotes.forEach((text, i) => setText(noteNodes[i]!, text));
     },
   };
 }
