@@ -263,21 +263,22 @@ function settle(): void {
     }
     staleMathML.delete(el);
     const last = typeset.get(el);
+    // A block taken out of the page gets its MathML once it is drawn again (renderTeX).
+    if (!last || !el.isConnected) continue;
     const shown = el.querySelector('.katex');
-    if (!last || !shown || !el.isConnected) continue;
     const scratch = document.createElement('span');
     katex.render(last.tex, scratch, { ...OPTIONS, displayMode: last.display, output: 'mathml' });
     const fresh = scratch.querySelector('math');
-    if (!fresh) continue;
-    const math = shown.querySelector(':scope > .katex-mathml > math');
-    if (math) math.replaceWith(fresh);
-    else {
+    const math = shown?.querySelector(':scope > .katex-mathml > math');
+    if (math && fresh) math.replaceWith(fresh);
+    else if (shown && fresh) {
       // Where KaTeX puts it when it makes both: first in the formula, beside the HTML.
       const wrapper = document.createElement('span');
       wrapper.className = 'katex-mathml';
       wrapper.append(fresh);
       shown.prepend(wrapper);
     }
+    // Without either (KaTeX's error text in place of a formula), there is no MathML to wait for.
     withoutMathML.delete(el);
     if (!postponed.has(el) && !queued.has(el)) el.removeAttribute('aria-busy');
   }
@@ -450,7 +451,13 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
     return;
   }
   markCurrent(el);
-  if (shown) return;
+  if (shown) {
+    if (withoutMathML.has(el) && !staleMathML.has(el)) {
+      staleMathML.add(el);
+      scheduleSettle();
+    }
+    return;
+  }
   if (last?.slots && last.display === display) {
     const next = valuesOf(tex);
     const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);

@@ -99,14 +99,14 @@ interface TermStyle {
 }
 
 /** How a coefficient that is not whole is written: `\frac{9}{4}`, or `2.25` when its decimal ends (a fraction otherwise). */
-export type Numbers = 'fractions' | 'decimals';
+export type NumberStyle = 'fractions' | 'decimals';
 
-const texStyle = (numbers: Numbers): TermStyle => ({
+const texStyle = (numbers: NumberStyle): TermStyle => ({
   coefficient: (abs) => (numbers === 'decimals' ? abs.toDecimal() : null) ?? abs.toTeX(),
   monomial: (v, p) => (p === 1 ? v : `${v}^{${p}}`),
 });
 
-const textStyle = (numbers: Numbers): TermStyle => ({
+const textStyle = (numbers: NumberStyle): TermStyle => ({
   coefficient: (abs) => (abs.isInteger() ? abs.toString() : ((numbers === 'decimals' ? abs.toDecimal() : null) ?? `${abs} `)),
   monomial: (v, p) => (p === 1 ? v : `${v}^${p}`),
 });
@@ -132,11 +132,11 @@ function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
  * TeX such as `3t^{3} - 5t^{2} + t + 3` or `\frac{1}{2}t^{2} - \frac{1}{2}t + 1`
  * (`0.5t^{2} - 0.5t + 1` with decimals); zero terms are left out and unit coefficients are not written.
  */
-export function polyToTeX(p: ExactPoly, variable = 't', numbers: Numbers = 'fractions'): string {
+export function polyToTeX(p: ExactPoly, variable = 't', numbers: NumberStyle = 'fractions'): string {
   return formatPoly(p, variable, texStyle(numbers));
 }
 
 /** Plain-text form for screen readers and text alternatives: `3t^3 - 5t^2 + t + 3`. */
-export function polyToText(p: ExactPoly, variable = 't', numbers: Numbers = 'fractions'): string {
+export function polyToText(p: ExactPoly, variable = 't', numbers: NumberStyle = 'fractions'): string {
   return formatPoly(p, variable, textStyle(numbers));
 }
