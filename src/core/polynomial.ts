@@ -101,8 +101,13 @@ interface TermStyle {
 /** How a coefficient that is not whole is written: `\frac{9}{4}`, or `2.25` when its decimal ends (a fraction otherwise). */
 export type NumberStyle = 'fractions' | 'decimals';
 
+/** A rational in TeX: `\frac{9}{4}`, or `2.25` with decimals when its decimal ends. */
+export function numberTeX(r: Rational, numbers: NumberStyle = 'fractions'): string {
+  return (numbers === 'decimals' ? r.toDecimal() : null) ?? r.toTeX();
+}
+
 const texStyle = (numbers: NumberStyle): TermStyle => ({
-  coefficient: (abs) => (numbers === 'decimals' ? abs.toDecimal() : null) ?? abs.toTeX(),
+  coefficient: (abs) => numberTeX(abs, numbers),
   monomial: (v, p) => (p === 1 ? v : `${v}^{${p}}`),
 });
 

@@ -1,4 +1,4 @@
-import { derivativeAt, marchingSquares, maxDeviation, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type Rational } from '../../core';
+import { derivativeAt, marchingSquares, maxDeviation, numberTeX, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type Rational } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { exactValue } from '../model/cubic';
@@ -70,11 +70,9 @@ const piText = (t: number) => (Math.abs(t / Math.PI - 1) < 1e-9 ? 'π' : `${form
 const piTeX = (t: number) => piText(t).replace('π', '\\pi');
 /** "4y − x²" from the two terms: a + b written with the sign of b. */
 const sumTeX = (a: string, b: string) => (b.startsWith('-') ? `${a} - ${b.slice(1)}` : `${a} + ${b}`);
-/**
- * Coefficients made from P's or Q's coordinates end as decimals (2.15² = 4.6225): written so,
- * they read like the coordinates a student typed, and keep their form while a point is dragged.
- */
-const decimalTeX = (r: Rational) => r.toDecimal() ?? r.toTeX();
+// Coefficients made from P's or Q's coordinates end as decimals (2.15² = 4.6225): written so
+// ('decimals'), they read like the coordinates a student typed, and keep their form while a
+// point is dragged.
 
 function parabola(p: readonly number[]): Shape {
   const [px, py] = p as [number, number];
@@ -112,8 +110,8 @@ function circle(q: readonly number[]): Shape {
   return {
     region: { xmin: -r, xmax: r, ymin: -r, ymax: r },
     // max(0, …) keeps rounding at x = ±r from asking for the root of a tiny negative number.
-    explicit: { y: (x) => Math.sqrt(Math.max(0, r * r - x * x)), domain: [-r, r], tex: `y = \\sqrt{${decimalTeX(r2)} - x^{2}}\\quad\\text{(top half only)}` },
-    implicit: { f: (x, y) => x * x + y * y - r * r, tex: `x^{2} + y^{2} - ${decimalTeX(r2)} = 0` },
+    explicit: { y: (x) => Math.sqrt(Math.max(0, r * r - x * x)), domain: [-r, r], tex: `y = \\sqrt{${numberTeX(r2, 'decimals')} - x^{2}}\\quad\\text{(top half only)}` },
+    implicit: { f: (x, y) => x * x + y * y - r * r, tex: `x^{2} + y^{2} - ${numberTeX(r2, 'decimals')} = 0` },
     parametric: {
       point: (t) => [r * Math.cos(t), r * Math.sin(t)],
       velocity: (t) => [-r * Math.sin(t), r * Math.cos(t)],

@@ -6,7 +6,7 @@ import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { handlePointer } from './handle-pointer';
-import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
+import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 640;
 const H = 480;
@@ -238,9 +238,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   /** One span per status line, kept across frames: a drag changes their text, not their number. */
   function drawReadouts(lines: readonly string[]) {
-    while (caption.children.length < lines.length) caption.append(el('span'));
-    while (caption.children.length > lines.length) caption.lastElementChild!.remove();
-    lines.forEach((line, i) => setText(caption.children[i]!, line));
+    setTexts(caption, lines, () => el('span'));
   }
 
   let legendKey = '';

@@ -6,7 +6,7 @@ import { interleavedToPoints, rescalePoly, sampleCubic } from '../../core';
 import { formatNumber } from '../format';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
-import { defineView, el, setAttr, setAttrs, setHidden, setText, svg, trackScreenScale, type ViewContext } from './registry';
+import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 480;
 const H = 260;
@@ -290,7 +290,6 @@ function createNotes(root: HTMLElement) {
   // table is rebuilt only when its content changes, and each badge and note keeps its nodes
   // (a note built anew each frame was styled and shaped anew: Drawing rebuilt its list every move).
   const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; detail: HTMLElement }[] = [];
-  const noteNodes: HTMLLIElement[] = [];
   let tableKey = '';
   return {
     update(model: LessonModel) {
@@ -326,10 +325,7 @@ function createNotes(root: HTMLElement) {
       }
       tableKey = nextTable;
       setHidden(table, !model.table);
-      const shownNotes = model.notes ?? [];
-      while (noteNodes.length < shownNotes.length) noteNodes.push(notes.appendChild(el('li')));
-      while (noteNodes.length > shownNotes.length) noteNodes.pop()!.remove();
-      shownNotes.forEach((text, i) => setText(noteNodes[i]!, text));
+      setTexts(notes, model.notes ?? [], () => el('li'));
     },
   };
 }

@@ -71,6 +71,13 @@ export function setText(node: Node, text: string): void {
   else node.textContent = text;
 }
 
+/** One child of `parent` per text, made with `make` when there are too few, each showing its text: a drag changes the texts, and the children stay. */
+export function setTexts(parent: Element, texts: readonly string[], make: () => Element): void {
+  while (parent.children.length < texts.length) parent.append(make());
+  while (parent.children.length > texts.length) parent.lastElementChild!.remove();
+  texts.forEach((text, i) => setText(parent.children[i]!, text));
+}
+
 export function setAttr(node: Element, name: string, value: string): void {
   if (node.getAttribute(name) !== value) node.setAttribute(name, value);
 }
