@@ -308,7 +308,6 @@ function createNotes(root: HTMLElement) {
         setAttr(li, 'class', `badge ${b.on ? 'on' : 'off'}`);
         setAttr(li, 'data-badge', b.label);
         setAttr(li, 'data-on', String(b.on));
-        setAttr(li, 'title', b.detail);
         setText(label, b.label);
         setText(verdict, ` ${b.on ? '✓ holds' : '✗ broken'} `);
         setText(detail, b.detail);
