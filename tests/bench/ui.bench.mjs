@@ -136,6 +136,10 @@ function watchInteractive() {
     for (const p of panels) for (const f of p.querySelectorAll('.tex')) if (inView(f) && !f.querySelector('.katex')) empty.push(`a formula of ${p.dataset.view}`);
     requestAnimationFrame(() => {
       const ms = performance.now();
+      // A message posted from a frame callback arrives once that frame is rendered: "painted".
+      const channel = new MessageChannel();
+      channel.port1.onmessage = () => (window.__painted = performance.now());
+      channel.port2.postMessage(0);
       window.__interactive = { ms, empty };
       const done = () => {
         if (document.querySelector('[data-view][aria-busy]')) return setTimeout(done, 5);
@@ -174,8 +178,8 @@ async function measureLoad(page) {
   await tab.addInitScript(watchInteractive);
   served = [];
   await tab.goto(base + page.path, { waitUntil: 'networkidle' });
-  await tab.waitForFunction(() => window.__interactive && window.__complete && window.__fontsMs !== undefined);
-  const info = await tab.evaluate(() => ({ ...window.__interactive, ...window.__complete, fontsMs: window.__fontsMs }));
+  await tab.waitForFunction(() => window.__interactive && window.__painted && window.__complete && window.__fontsMs !== undefined);
+  const info = await tab.evaluate(() => ({ ...window.__interactive, ...window.__complete, paintedMs: window.__painted, fontsMs: window.__fontsMs }));
   const requests = served.length;
   const bytes = served.reduce((s, [, b]) => s + b, 0);
   const files = served.map(([f, b]) => `${f} ${(b / 1024).toFixed(1)}`);
@@ -271,6 +275,7 @@ async function measurePage(page) {
     worstFrameMs: Math.max(...runs.map((r) => r.worstFrameMs)),
     frames: median(runs.map((r) => r.frames)),
     interactiveMs: median(loads.map((l) => l.info.ms)),
+    paintedMs: median(loads.map((l) => l.info.paintedMs)),
     fontsMs: median(loads.map((l) => l.info.fontsMs)),
     completeMs: median(loads.map((l) => l.info.completeMs)),
     longestTaskMs: median(loads.map((l) => l.info.longestTaskMs)),
@@ -307,17 +312,17 @@ try {
     process.stdout.write(` ${fmt(r.work)} ms/move\n`);
   }
 
-  const head = ['page', 'work ms/move', 'script', 'style', 'layout', 'task', 'cpu', 'work@cpu', 'frames', 'dropped', 'worst ms', 'interactive ms', 'complete ms', 'long task ms', 'fonts ms', 'KB gz', 'requests'];
-  const widths = [20, 12, 7, 6, 7, 6, 6, 9, 7, 8, 9, 15, 9, 7, 9];
+  const head = ['page', 'work ms/move', 'script', 'style', 'layout', 'task', 'cpu', 'work@cpu', 'frames', 'dropped', 'worst ms', 'interactive ms', 'painted', 'complete ms', 'long task ms', 'fonts ms', 'KB gz', 'requests'];
+  const widths = [20, 12, 7, 6, 7, 6, 6, 9, 7, 8, 9, 15, 8, 12, 13, 9, 7, 9];
   // Wall-clock durations stretch when other programs hold the CPU; ThreadTime does not. Scaling
   // the page's work by cpu/task estimates what it would be on an idle machine.
   const atCpu = (r) => (r.task > 0 ? (r.work * r.cpu) / r.task : r.work);
   const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
   console.log(`\n${row(head)}`);
   const empty = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(blank.map((b) => b[k]))]));
-  console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '']));
+  console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '', '']));
   for (const r of results) {
-    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
+    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.paintedMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
 
   const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
@@ -339,7 +344,7 @@ try {
     }
     check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
     check(`${r.name} first load`, r.kb <= BUDGET.kb && r.requests <= BUDGET.requests, `${fmt(r.kb, 1)} KB gzip in ${r.requests} requests ≤ ${BUDGET.kb} KB in ${BUDGET.requests} (Primer ${PRIMER.kb} KB / ${PRIMER.requests}: ratio ${fmt(r.kb / PRIMER.kb)}× bytes, ${fmt(r.requests / PRIMER.requests)}× requests)`);
-    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×); every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
+    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×), that first screen painted at ${fmt(r.paintedMs, 0)} ms; every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
   }
   const problems = results.filter((r) => r.errors.length || r.empty.length || !r.moved);
   for (const r of problems) {
