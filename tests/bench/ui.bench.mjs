@@ -125,6 +125,18 @@ const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', arg
 function watchInteractive() {
   const tasks = [];
   new PerformanceObserver((list) => tasks.push(...list.getEntries())).observe({ type: 'longtask', buffered: true });
+  // The frame that first shows the first screen holds the first render's task, so it is a long
+  // animation frame (over 50 ms), and its entry says when its rendering ended: "painted".
+  const frames = [];
+  const findPainted = () => {
+    const ms = window.__interactive?.ms;
+    const shown = ms === undefined ? undefined : frames.find((f) => f.renderStart <= ms && ms <= f.startTime + f.duration);
+    if (shown) window.__painted = shown.startTime + shown.duration;
+  };
+  new PerformanceObserver((list) => {
+    frames.push(...list.getEntries());
+    findPainted();
+  }).observe({ type: 'long-animation-frame', buffered: true });
   const check = () => {
     const handle = document.querySelector('[data-view="curve"] .handle');
     if (!handle) return false;
@@ -136,11 +148,8 @@ function watchInteractive() {
     for (const p of panels) for (const f of p.querySelectorAll('.tex')) if (inView(f) && !f.querySelector('.katex')) empty.push(`a formula of ${p.dataset.view}`);
     requestAnimationFrame(() => {
       const ms = performance.now();
-      // A message posted from a frame callback arrives once that frame is rendered: "painted".
-      const channel = new MessageChannel();
-      channel.port1.onmessage = () => (window.__painted = performance.now());
-      channel.port2.postMessage(0);
       window.__interactive = { ms, empty };
+      findPainted();
       const done = () => {
         if (document.querySelector('[data-view][aria-busy]')) return setTimeout(done, 5);
         const completeMs = performance.now();
@@ -148,6 +157,8 @@ function watchInteractive() {
         requestAnimationFrame(() => {
           const during = tasks.filter((t) => t.startTime + t.duration > ms && t.startTime < completeMs);
           window.__complete = { completeMs, longestTaskMs: Math.max(0, ...during.map((t) => t.duration)) };
+          // Not found a second later (no long frame): printed as "–" rather than waited for.
+          setTimeout(() => (window.__painted ??= NaN), 1000);
         });
       };
       done();
@@ -178,7 +189,7 @@ async function measureLoad(page) {
   await tab.addInitScript(watchInteractive);
   served = [];
   await tab.goto(base + page.path, { waitUntil: 'networkidle' });
-  await tab.waitForFunction(() => window.__interactive && window.__painted && window.__complete && window.__fontsMs !== undefined);
+  await tab.waitForFunction(() => window.__interactive && window.__painted !== undefined && window.__complete && window.__fontsMs !== undefined);
   const info = await tab.evaluate(() => ({ ...window.__interactive, ...window.__complete, paintedMs: window.__painted, fontsMs: window.__fontsMs }));
   const requests = served.length;
   const bytes = served.reduce((s, [, b]) => s + b, 0);
@@ -275,7 +286,7 @@ async function measurePage(page) {
     worstFrameMs: Math.max(...runs.map((r) => r.worstFrameMs)),
     frames: median(runs.map((r) => r.frames)),
     interactiveMs: median(loads.map((l) => l.info.ms)),
-    paintedMs: median(loads.map((l) => l.info.paintedMs)),
+    paintedMs: median(loads.map((l) => l.info.paintedMs).filter(Number.isFinite)) ?? null,
     fontsMs: median(loads.map((l) => l.info.fontsMs)),
     completeMs: median(loads.map((l) => l.info.completeMs)),
     longestTaskMs: median(loads.map((l) => l.info.longestTaskMs)),
@@ -322,7 +333,7 @@ try {
   const empty = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(blank.map((b) => b[k]))]));
   console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '', '']));
   for (const r of results) {
-    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), fmt(r.paintedMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
+    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), r.paintedMs === null ? '–' : fmt(r.paintedMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
 
   const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
@@ -344,7 +355,7 @@ try {
     }
     check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
     check(`${r.name} first load`, r.kb <= BUDGET.kb && r.requests <= BUDGET.requests, `${fmt(r.kb, 1)} KB gzip in ${r.requests} requests ≤ ${BUDGET.kb} KB in ${BUDGET.requests} (Primer ${PRIMER.kb} KB / ${PRIMER.requests}: ratio ${fmt(r.kb / PRIMER.kb)}× bytes, ${fmt(r.requests / PRIMER.requests)}× requests)`);
-    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×), that first screen painted at ${fmt(r.paintedMs, 0)} ms; every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
+    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×), that first screen painted at ${r.paintedMs === null ? '–' : fmt(r.paintedMs, 0)} ms; every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
   }
   const problems = results.filter((r) => r.errors.length || r.empty.length || !r.moved);
   for (const r of problems) {
