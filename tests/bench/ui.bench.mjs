@@ -78,12 +78,19 @@ const TYPES = {
 };
 const COMPRESSIBLE = new Set(['.html', '.js', '.css', '.svg', '.json', '.ttf']);
 const gzipCache = new Map();
+/** The hand-written SVG page of the floor row (svg-floor.html), served from this folder. */
+const FLOOR_FILES = new Set(['/svg-floor.html', '/svg-floor.js']);
 /** What the browser asked for since the last reset: [path, bytes of body sent]. */
 let served = [];
 const server = createServer((req, res) => {
   const url = new URL(req.url ?? '/', 'http://x');
   let rel = decodeURIComponent(url.pathname);
   if (rel.endsWith('/')) rel += 'index.html';
+  if (FLOOR_FILES.has(rel)) {
+    res.writeHead(200, { 'content-type': TYPES[extname(rel)], 'cache-control': 'no-store' });
+    res.end(readFileSync(join(here, rel.slice(1))));
+    return;
+  }
   if (rel === '/blank.html') {
     res.writeHead(200, { 'content-type': TYPES['.html'], 'cache-control': 'no-store' });
     res.end('<!doctype html><title>blank</title><body style="height:100vh;margin:0"></body>');
@@ -246,18 +253,11 @@ async function measureBlank() {
   return runs;
 }
 
-async function measurePage(page) {
-  const loads = [];
-  for (let i = 0; i < LOADS; i++) {
-    const load = await measureLoad(page);
-    loads.push(load);
-    if (i < LOADS - 1) await load.context.close();
-  }
-  const { context, tab, errors } = loads[loads.length - 1];
-  const cdp = await context.newCDPSession(tab);
+/** `rounds` measured drags of the curve view's first handle, after a warm-up drag. */
+async function dragFirstHandle(tab) {
+  const cdp = await tab.context().newCDPSession(tab);
   await cdp.send('Performance.enable');
   const dot = tab.locator('[data-view="curve"] .handle .handle-dot').first();
-  const id = await tab.locator('[data-view="curve"] .handle').first().getAttribute('data-id');
   await dot.scrollIntoViewIfNeeded();
   const box = await dot.boundingBox();
   const x0 = box.x + box.width / 2;
@@ -269,6 +269,28 @@ async function measurePage(page) {
   const runs = [];
   for (let r = 0; r < rounds; r++) runs.push(await measureDrag(tab, cdp, dragPath(x0, y0, MOVES)));
   await tab.mouse.up();
+  return runs;
+}
+
+/** The same drag on the hand-written SVG page: what the embed's DOM changes cost with no app around them. */
+async function measureFloor() {
+  const tab = await browser.newPage({ viewport: LAPTOP });
+  await tab.goto(`${base}svg-floor.html`);
+  const runs = await dragFirstHandle(tab);
+  await tab.close();
+  return runs;
+}
+
+async function measurePage(page) {
+  const loads = [];
+  for (let i = 0; i < LOADS; i++) {
+    const load = await measureLoad(page);
+    loads.push(load);
+    if (i < LOADS - 1) await load.context.close();
+  }
+  const { context, tab, errors } = loads[loads.length - 1];
+  const id = await tab.locator('[data-view="curve"] .handle').first().getAttribute('data-id');
+  const runs = await dragFirstHandle(tab);
   const moved = await tab.evaluate(() => document.querySelector('[data-view="curve"] .handle')?.getAttribute('aria-valuetext'));
   await context.close();
   return {
@@ -315,6 +337,7 @@ try {
   console.log(`Spline Lab UI bench — Chromium ${version}, ${MOVES} awaited pointer moves × ${rounds} rounds per page (median), ${LOADS} cold loads (median)`);
   console.log(`${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} at the start\n`);
   const blank = await measureBlank();
+  const floor = await measureFloor();
   const results = [];
   for (const page of pages) {
     process.stdout.write(`  ${page.name} …`);
@@ -330,8 +353,14 @@ try {
   const atCpu = (r) => (r.task > 0 ? (r.work * r.cpu) / r.task : r.work);
   const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
   console.log(`\n${row(head)}`);
-  const empty = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(blank.map((b) => b[k]))]));
-  console.log(row(['(empty page)', fmt(empty.work), fmt(empty.script), fmt(empty.style), fmt(empty.layout), fmt(empty.task), fmt(empty.cpu), fmt(atCpu(empty)), empty.frames, Math.max(...blank.map((b) => b.dropped)), fmt(Math.max(...blank.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '', '']));
+  /** A reference page's row: the medians of its drags, and no load figures. */
+  const referenceRow = (label, runs) => {
+    const m = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(runs.map((b) => b[k]))]));
+    console.log(row([label, fmt(m.work), fmt(m.script), fmt(m.style), fmt(m.layout), fmt(m.task), fmt(m.cpu), fmt(atCpu(m)), m.frames, Math.max(...runs.map((b) => b.dropped)), fmt(Math.max(...runs.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '', '']));
+    return m;
+  };
+  const empty = referenceRow('(empty page)', blank);
+  const floorRow = referenceRow('(svg floor)', floor);
   for (const r of results) {
     console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), r.paintedMs === null ? '–' : fmt(r.paintedMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
@@ -339,6 +368,7 @@ try {
   const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
   if (heavy) console.log(`\nHeaviest of ${HEAVIEST.join(', ')} at either size: ${heavy.name}, ${fmt(heavy.work)} ms/move (${fmt(atCpu(heavy))} at cpu).`);
   console.log(`The empty page is the floor: the browser's own cost of a pointer move (task ${fmt(empty.task)} ms), reported, not budgeted.`);
+  console.log(`The svg floor is the embed's DOM changes made by hand on a bare page (svg-floor.html): ${fmt(floorRow.work)} ms/move, ${fmt(floorRow.work / PRIMER.msPerMove)}× the Primer, which draws on a canvas.`);
 
   console.log('\nBudgets');
   const failures = [];
