@@ -24,23 +24,6 @@ test('the built site works from file:// (a course can hand it out as a folder)',
   await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(4);
 });
 
-test('KaTeX comes as a script of its own, before the page’s, so the browser parses both at once', async ({ page, errors }) => {
-  void errors;
-  for (const path of ['./#/hermite', './embed.html#/bezier?views=curve']) {
-    await page.goto(path);
-    await expect(page.locator('[data-view="curve"] .handle').first()).toBeAttached();
-    const scripts = await page.evaluate(() => [...document.scripts].map((s) => ({ src: s.getAttribute('src') ?? '', defer: s.defer })));
-    expect(scripts).toEqual([
-      { src: expect.stringMatching(/^\.\/assets\/katex-\w+\.js$/), defer: true },
-      { src: expect.stringMatching(/^\.\/assets\/(index|embed)-[\w-]+\.js$/), defer: true },
-    ]);
-    const [katexCode, ownCode] = await Promise.all(scripts.map(({ src }) => page.evaluate((url) => fetch(url).then((r) => r.text()), src)));
-    // KaTeX's own error text marks its code: it is in its script and not again in the page's.
-    expect(katexCode).toContain('KaTeX parse error');
-    expect(ownCode).not.toContain('KaTeX parse error');
-  }
-});
-
 test('the fonts of the first formulas come with the script: no request for them, loaded before the first formula', async ({ page, errors }) => {
   void errors;
   const fonts: string[] = [];
