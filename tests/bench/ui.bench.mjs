@@ -134,16 +134,20 @@ function watchInteractive() {
   new PerformanceObserver((list) => tasks.push(...list.getEntries())).observe({ type: 'longtask', buffered: true });
   // The frame that first shows the first screen holds the first render's task, so it is a long
   // animation frame (over 50 ms), and its entry says when its rendering ended: "painted".
+  // Observed, it has Blink time every frame's scripts: it stops once found, before the drag.
   const frames = [];
   const findPainted = () => {
     const ms = window.__interactive?.ms;
     const shown = ms === undefined ? undefined : frames.find((f) => f.renderStart <= ms && ms <= f.startTime + f.duration);
-    if (shown) window.__painted = shown.startTime + shown.duration;
+    if (!shown) return;
+    window.__painted = shown.startTime + shown.duration;
+    frameObserver.disconnect();
   };
-  new PerformanceObserver((list) => {
+  const frameObserver = new PerformanceObserver((list) => {
     frames.push(...list.getEntries());
     findPainted();
-  }).observe({ type: 'long-animation-frame', buffered: true });
+  });
+  frameObserver.observe({ type: 'long-animation-frame', buffered: true });
   const check = () => {
     const handle = document.querySelector('[data-view="curve"] .handle');
     if (!handle) return false;
@@ -165,7 +169,10 @@ function watchInteractive() {
           const during = tasks.filter((t) => t.startTime + t.duration > ms && t.startTime < completeMs);
           window.__complete = { completeMs, longestTaskMs: Math.max(0, ...during.map((t) => t.duration)) };
           // Not found a second later (no long frame): printed as "–" rather than waited for.
-          setTimeout(() => (window.__painted ??= NaN), 1000);
+          setTimeout(() => {
+            window.__painted ??= NaN;
+            frameObserver.disconnect();
+          }, 1000);
         });
       };
       done();
