@@ -1,4 +1,4 @@
-import { derivativeAt, marchingSquares, maxDeviation, numberTeX, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type Rational } from '../../core';
+import { derivativeAt, marchingSquares, maxDeviation, numberTeX, pointAt, polyToTeX, polyToText, uniformParams, ZERO, type Bounds, type NumberStyle, type Rational } from '../../core';
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { exactValue } from '../model/cubic';
@@ -70,9 +70,12 @@ const piText = (t: number) => (Math.abs(t / Math.PI - 1) < 1e-9 ? 'π' : `${form
 const piTeX = (t: number) => piText(t).replace('π', '\\pi');
 /** "4y − x²" from the two terms: a + b written with the sign of b. */
 const sumTeX = (a: string, b: string) => (b.startsWith('-') ? `${a} - ${b.slice(1)}` : `${a} + ${b}`);
-// Coefficients made from P's or Q's coordinates end as decimals (2.15² = 4.6225): written so
-// ('decimals'), they read like the coordinates a student typed, and keep their form while a
-// point is dragged.
+/**
+ * How coefficients made from P's or Q's coordinates are written. They end as decimals
+ * (2.15² = 4.6225): written so, they read like the coordinates a student typed, and keep their
+ * form while a point is dragged.
+ */
+const FROM_COORDINATES: NumberStyle = 'decimals';
 
 function parabola(p: readonly number[]): Shape {
   const [px, py] = p as [number, number];
@@ -86,18 +89,18 @@ function parabola(p: readonly number[]): Shape {
     region: { xmin: -half, xmax: half, ymin: Math.min(0, tip), ymax: Math.max(0, tip) },
     explicit: { y: (x) => (py / (px * px)) * x * x, domain: [-half, half], tex: `y = ${polyToTeX([k, ZERO, ZERO], 'x')}` },
     // Through P = (px, py): px²·y − py·x² = 0, the lecture's 4y − x² = 0 for P = (2, 1).
-    implicit: { f: (x, y) => px * px * y - py * x * x, tex: `${sumTeX(polyToTeX([ex.mul(ex), ZERO], 'y', 'decimals'), polyToTeX([ey.neg(), ZERO, ZERO], 'x', 'decimals'))} = 0` },
+    implicit: { f: (x, y) => px * px * y - py * x * x, tex: `${sumTeX(polyToTeX([ex.mul(ex), ZERO], 'y', FROM_COORDINATES), polyToTeX([ey.neg(), ZERO, ZERO], 'x', FROM_COORDINATES))} = 0` },
     parametric: {
       point: (t) => pointAt(coefficients, t) as [number, number],
       velocity: (t) => derivativeAt(coefficients, t) as [number, number],
       range: [-2, 2],
-      tex: (t1) => `x = ${polyToTeX([ex, ZERO], 't', 'decimals')},\\; y = ${polyToTeX([ey, ZERO, ZERO], 't', 'decimals')},\\quad t \\in [-2,\\, ${formatNumber(t1)}]`,
+      tex: (t1) => `x = ${polyToTeX([ex, ZERO], 't', FROM_COORDINATES)},\\; y = ${polyToTeX([ey, ZERO, ZERO], 't', FROM_COORDINATES)},\\quad t \\in [-2,\\, ${formatNumber(t1)}]`,
     },
     handle: { id: 'P', label: 'P', position: [px, py], color: 0, kind: 'point', row: 0 },
     demos: {
       explicit: { criterion: 'Efficiency', note: `Step x, compute y: each of the ${SAMPLES} evaluations is a point on the parabola, nothing is wasted. Switch to implicit to see what the same parabola costs on a grid.` },
       implicit: { criterion: 'Efficiency', note: 'f is evaluated at every corner of the grid, (n + 1)² times, though only the cells the parabola crosses give segments; and the curve is found only inside the grid. Move the grid slider and compare the count with the explicit form’s.' },
-      parametric: { criterion: 'Boundary constraints', note: `The arrows at the two ends of the drawn piece are the velocity (x′(t), y′(t)) = (${formatNumber(px)}, ${polyToText([ey.add(ey), ZERO], 't', 'decimals')}): the very numbers a join with the next piece has to match, with no extra work.` },
+      parametric: { criterion: 'Boundary constraints', note: `The arrows at the two ends of the drawn piece are the velocity (x′(t), y′(t)) = (${formatNumber(px)}, ${polyToText([ey.add(ey), ZERO], 't', FROM_COORDINATES)}): the very numbers a join with the next piece has to match, with no extra work.` },
     },
   };
 }
@@ -110,8 +113,8 @@ function circle(q: readonly number[]): Shape {
   return {
     region: { xmin: -r, xmax: r, ymin: -r, ymax: r },
     // max(0, …) keeps rounding at x = ±r from asking for the root of a tiny negative number.
-    explicit: { y: (x) => Math.sqrt(Math.max(0, r * r - x * x)), domain: [-r, r], tex: `y = \\sqrt{${numberTeX(r2, 'decimals')} - x^{2}}\\quad\\text{(top half only)}` },
-    implicit: { f: (x, y) => x * x + y * y - r * r, tex: `x^{2} + y^{2} - ${numberTeX(r2, 'decimals')} = 0` },
+    explicit: { y: (x) => Math.sqrt(Math.max(0, r * r - x * x)), domain: [-r, r], tex: `y = \\sqrt{${numberTeX(r2, FROM_COORDINATES)} - x^{2}}\\quad\\text{(top half only)}` },
+    implicit: { f: (x, y) => x * x + y * y - r * r, tex: `x^{2} + y^{2} - ${numberTeX(r2, FROM_COORDINATES)} = 0` },
     parametric: {
       point: (t) => [r * Math.cos(t), r * Math.sin(t)],
       velocity: (t) => [-r * Math.sin(t), r * Math.cos(t)],
