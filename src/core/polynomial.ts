@@ -101,9 +101,12 @@ interface TermStyle {
 /** How a coefficient that is not whole is written: `\frac{9}{4}`, or `2.25` when its decimal ends (a fraction otherwise). */
 export type NumberStyle = 'fractions' | 'decimals';
 
+/** Its decimal when the style asks for decimals and the decimal ends; null otherwise. */
+const decimalIn = (r: Rational, numbers: NumberStyle): string | null => (numbers === 'decimals' ? r.toDecimal() : null);
+
 /** A rational in TeX: `\frac{9}{4}`, or `2.25` with decimals when its decimal ends. */
 export function numberTeX(r: Rational, numbers: NumberStyle = 'fractions'): string {
-  return (numbers === 'decimals' ? r.toDecimal() : null) ?? r.toTeX();
+  return decimalIn(r, numbers) ?? r.toTeX();
 }
 
 const texStyle = (numbers: NumberStyle): TermStyle => ({
@@ -112,7 +115,7 @@ const texStyle = (numbers: NumberStyle): TermStyle => ({
 });
 
 const textStyle = (numbers: NumberStyle): TermStyle => ({
-  coefficient: (abs) => (abs.isInteger() ? abs.toString() : ((numbers === 'decimals' ? abs.toDecimal() : null) ?? `${abs} `)),
+  coefficient: (abs) => (abs.isInteger() ? abs.toString() : (decimalIn(abs, numbers) ?? `${abs} `)),
   monomial: (v, p) => (p === 1 ? v : `${v}^${p}`),
 });
 
