@@ -31,6 +31,9 @@ async function seenFormulas(page: Page) {
 async function dragOnWideScreen(page: Page, lesson: string, handle: string, [dx, dy]: [number, number], moves: number): Promise<[number, number]> {
   await page.setViewportSize({ width: 1920, height: 1080 });
   await openLesson(page, lesson);
+  // Every formula's MathML in first: a formula still waiting for it stays busy through the drag,
+  // and would count as not current (on a slow machine the drag could start before it came).
+  await expect(page.locator('[data-view] .tex[aria-busy]')).toHaveCount(0);
   const [x, y] = await pressHandle(page, handle);
   for (let i = 1; i <= moves; i++) await page.mouse.move(x + dx * i, y + dy * i);
   return [x, y];
