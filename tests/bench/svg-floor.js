@@ -2,6 +2,8 @@
 const $ = (id) => document.getElementById(id);
 const plot = $('plot');
 const fixed = [[300, 200], [600, 150], [800, 600]];
+// The three fixed points as the paths write them, once: the page makes only the DOM changes.
+const [c1, c2, c3] = fixed.map((q) => q.join(' '));
 const SNAP = 154 / 20; // screen pixels per snap: the embed's plot shows about 154 px per unit
 let last = '';
 const f = (v) => v.toFixed(2);
@@ -20,9 +22,9 @@ plot.addEventListener('pointermove', (e) => {
   const b = [lerp(a[0], a[1], t), lerp(a[1], a[2], t)];
   const at = lerp(b[0], b[1], t);
   $('handle').setAttribute('transform', `translate(${f(p0[0])} ${f(p0[1])})`);
-  $('curve').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}C${p1.join(' ')} ${p2.join(' ')} ${p3.join(' ')}`);
-  $('control').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}L${p1.join(' ')}L${p2.join(' ')}L${p3.join(' ')}`);
-  $('hull').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}L${p1.join(' ')}L${p2.join(' ')}L${p3.join(' ')}Z`);
+  $('curve').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}C${c1} ${c2} ${c3}`);
+  $('control').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}L${c1}L${c2}L${c3}`);
+  $('hull').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}L${c1}L${c2}L${c3}Z`);
   $('build1').setAttribute('d', `M${a.map((q) => q.map(f).join(' ')).join('L')}`);
   $('build2').setAttribute('d', `M${b.map((q) => q.map(f).join(' ')).join('L')}`);
   $('tangent').setAttribute('x1', f(at[0]));

@@ -358,6 +358,8 @@ try {
   // Wall-clock durations stretch when other programs hold the CPU; ThreadTime does not. Scaling
   // the page's work by cpu/task estimates what it would be on an idle machine.
   const atCpu = (r) => (r.task > 0 ? (r.work * r.cpu) / r.task : r.work);
+  /** A load whose first frame was not found (no long frame) has no painted figure. */
+  const paintedText = (r) => (r.paintedMs === null ? '–' : fmt(r.paintedMs, 0));
   const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
   console.log(`\n${row(head)}`);
   /** A reference page's row: the medians of its drags, and no load figures. */
@@ -369,7 +371,7 @@ try {
   const empty = referenceRow('(empty page)', blank);
   const floorRow = referenceRow('(svg floor)', floor);
   for (const r of results) {
-    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), r.paintedMs === null ? '–' : fmt(r.paintedMs, 0), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
+    console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), paintedText(r), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
 
   const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
@@ -392,7 +394,7 @@ try {
     }
     check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
     check(`${r.name} first load`, r.kb <= BUDGET.kb && r.requests <= BUDGET.requests, `${fmt(r.kb, 1)} KB gzip in ${r.requests} requests ≤ ${BUDGET.kb} KB in ${BUDGET.requests} (Primer ${PRIMER.kb} KB / ${PRIMER.requests}: ratio ${fmt(r.kb / PRIMER.kb)}× bytes, ${fmt(r.requests / PRIMER.requests)}× requests)`);
-    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×), that first screen painted at ${r.paintedMs === null ? '–' : fmt(r.paintedMs, 0)} ms; every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
+    check(`${r.name} interactive`, r.interactiveMs <= BUDGET.interactiveMs, `${fmt(r.interactiveMs, 0)} ms ≤ ${BUDGET.interactiveMs} (Primer ~${PRIMER.loadMs} ms: ratio ${fmt(r.interactiveMs / PRIMER.loadMs)}×), that first screen painted at ${paintedText(r)} ms; every panel typeset at ${fmt(r.completeMs, 0)} ms, longest task meanwhile ${fmt(r.longestTaskMs, 0)} ms`);
   }
   const problems = results.filter((r) => r.errors.length || r.empty.length || !r.moved);
   for (const r of problems) {
