@@ -1,6 +1,6 @@
 import { SplineError, requireFiniteAll } from './errors';
-import { addPoly, linearFactor, mulPoly, padPoly, scalePoly, type ExactPoly } from './polynomial';
-import { ONE, Rational, rational, type RationalLike } from './rational';
+import { linearFactor, mulPoly, padPoly, scalePoly } from './polynomial';
+import { ONE, Rational, commonDenominator, rational, type RationalLike } from './rational';
 
 /**
  * Lagrange interpolation: the lowest-degree polynomial through n values at n distinct nodes.
@@ -20,22 +20,34 @@ function checkNodes(nodes: readonly Rational[]): void {
   );
 }
 
-const basisCache = new Map<string, Rational[][]>();
+/** A basis over one whole denominator: Lᵢ(t) = Σₖ numerators[i][k] · tⁿ⁻¹⁻ᵏ / denominator. */
+interface WholeBasis {
+  numerators: bigint[][];
+  denominator: bigint;
+}
+
+const basisCache = new Map<string, { basis: Rational[][]; whole: WholeBasis }>();
 const BASIS_CACHE_SIZE = 32;
 
-/**
- * Lᵢ(t) = Πⱼ≠ᵢ (t − tⱼ)/(tᵢ − tⱼ): 1 at node i, 0 at every other node (the lecture's steps).
- * Memoised by node set: a drag changes values, never nodes, and 25 nodes cost tens of ms.
- */
-export function lagrangeBasisExact(nodes: readonly RationalLike[]): Rational[][] {
+/** The basis for a node set, exact and over one denominator, memoised: a drag changes values, never nodes, and 25 nodes cost tens of ms. */
+function cachedBasis(nodes: readonly RationalLike[]): { basis: Rational[][]; whole: WholeBasis } {
   const ts = nodes.map(rational);
   const key = ts.join(',');
   const cached = basisCache.get(key);
-  if (cached) return cached.map((p) => [...p]);
+  if (cached) return cached;
   const basis = buildBasis(ts);
+  const denominator = commonDenominator(basis.flat());
+  const entry = { basis, whole: { numerators: basis.map((p) => p.map((c) => c.num * (denominator / c.den))), denominator } };
   if (basisCache.size >= BASIS_CACHE_SIZE) basisCache.delete(basisCache.keys().next().value!);
-  basisCache.set(key, basis);
-  return basis.map((p) => [...p]);
+  basisCache.set(key, entry);
+  return entry;
+}
+
+/**
+ * Lᵢ(t) = Πⱼ≠ᵢ (t − tⱼ)/(tᵢ − tⱼ): 1 at node i, 0 at every other node (the lecture's steps).
+ */
+export function lagrangeBasisExact(nodes: readonly RationalLike[]): Rational[][] {
+  return cachedBasis(nodes).basis.map((p) => [...p]);
 }
 
 function buildBasis(ts: Rational[]): Rational[][] {
@@ -59,9 +71,12 @@ export function lagrangeExact(values: readonly RationalLike[], nodes?: readonly 
   if (ns.length !== values.length) {
     throw new SplineError('wrong-length', `There are ${values.length} values but ${ns.length} nodes; give one t per value.`);
   }
-  const basis = lagrangeBasisExact(ns);
-  const sum = basis.reduce<ExactPoly>((acc, li, i) => addPoly(acc, scalePoly(li, rational(values[i]!))), [rational(0)]);
-  return padPoly(sum, values.length);
+  // Σ vᵢ·Lᵢ in whole numbers over one denominator: one reduction per coefficient, not one per product and sum.
+  const { numerators, denominator } = cachedBasis(ns).whole;
+  const vs = values.map(rational);
+  const scale = commonDenominator(vs);
+  const weights = vs.map((v) => v.num * (scale / v.den));
+  return numerators[0]!.map((_, k) => Rational.of(weights.reduce((sum, w, i) => sum + w * numerators[i]![k]!, 0n), scale * denominator));
 }
 
 export function lagrangeCoefficients(values: readonly number[], nodes?: readonly number[]): number[] {

@@ -107,6 +107,11 @@ function gcd(a: bigint, b: bigint): bigint {
   return a === 0n ? 1n : a;
 }
 
+/** The least common denominator of some rationals: each of them times it is a whole number. */
+export function commonDenominator(values: readonly Rational[]): bigint {
+  return values.reduce((l, v) => (l / gcd(l, v.den)) * v.den, 1n);
+}
+
 export const ZERO = Rational.of(0n);
 export const ONE = Rational.of(1n);
 

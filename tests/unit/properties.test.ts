@@ -122,6 +122,18 @@ describe('interpolation', () => {
     );
   });
 
+  it('Lagrange through fractions at any distinct fractional nodes is the one polynomial of degree < n through them', () => {
+    const fraction = fc.tuple(fc.integer({ min: -60, max: 60 }), fc.integer({ min: 1, max: 12 })).map(([n, d]) => rational(`${n}/${d}`));
+    fc.assert(
+      fc.property(fc.uniqueArray(fraction, { minLength: 1, maxLength: 7, selector: (r) => r.toString() }), fc.array(fraction, { minLength: 7, maxLength: 7 }), (nodes, pool) => {
+        const values = pool.slice(0, nodes.length);
+        const p = lagrangeExact(values, nodes);
+        expect(p).toHaveLength(nodes.length);
+        nodes.forEach((t, i) => expect(evalPolyExact(p, t).equals(values[i]!)).toBe(true));
+      }),
+    );
+  });
+
   it('barycentric evaluation agrees with the expanded polynomial', () => {
     fc.assert(
       fc.property(fc.array(coord, { minLength: 2, maxLength: 6 }), t01, (values, u) => {
