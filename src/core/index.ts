@@ -14,6 +14,7 @@ export * from './bezier';
 export * from './bspline';
 export * from './continuity';
 export * from './sampling';
+export * from './cubic-pieces';
 export * from './geometry';
 export * from './implicit';
 export * from './answers';

@@ -1,4 +1,4 @@
-import { powerToBezier, sampleCubic, transformCoefficients } from '../../core';
+import { cubicPieces, transformCoefficients } from '../../core';
 import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
@@ -15,8 +15,6 @@ const PAD = 24;
 const SNAPS_PER_UNIT = 20;
 const KEY_STEP = 0.1;
 const KEY_STEP_LARGE = 1;
-/** Samples of a polynomial above degree 3 (Lagrange through many points), drawn as a polyline. */
-const HIGH_DEGREE_SAMPLES = 256;
 const frameFor = (bounds: [number, number, number, number]): Frame => fitFrame(bounds, { width: W, height: H, pad: PAD });
 
 function niceStep(span: number): number {
@@ -25,18 +23,16 @@ function niceStep(span: number): number {
   return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? p * 10;
 }
 
+/** How far a drawn polynomial may stray from the true one, in the plot's own units (640 across). */
+const DRAWING_TOLERANCE = 0.1;
+
 function segmentPath(f: Frame, segment: readonly (readonly number[])[], projection: [number, number]): string {
   const planar = [segment[projection[0]]!, segment[projection[1]]!];
   const screen = transformCoefficients(planar, { linear: [[f.scale, 0], [0, -f.scale]], translation: [f.ox, f.oy] });
-  if (planar[0]!.length <= 4) {
-    // A cubic is exactly one Bézier segment: the browser draws it from four points, where a
-    // polyline would need dozens, each written out here and parsed again on every drag frame.
-    const [x, y] = [powerToBezier(screen[0]!), powerToBezier(screen[1]!)];
-    return `M${xy(x[0], y[0])}C${xy(x[1], y[1])} ${xy(x[2], y[2])} ${xy(x[3], y[3])}`;
-  }
-  const flat = sampleCubic(screen, HIGH_DEGREE_SAMPLES);
-  let d = '';
-  for (let i = 0; i < flat.length; i += 2) d += `${i === 0 ? 'M' : 'L'}${xy(flat[i]!, flat[i + 1]!)}`;
+  // Cubic pieces, drawn natively by the browser from four points each: a cubic is one piece.
+  const points = cubicPieces(screen, DRAWING_TOLERANCE);
+  let d = `M${xy(points[0]![0]!, points[0]![1]!)}C`;
+  for (let i = 1; i < points.length; i++) d += `${i > 1 ? ' ' : ''}${xy(points[i]![0]!, points[i]![1]!)}`;
   return d;
 }
 
