@@ -24,3 +24,23 @@ export function onPointerLift(listener: () => void): () => void {
   lifts.add(listener);
   return () => lifts.delete(listener);
 }
+
+/**
+ * A writer for what no one reads while a pointer drags (a plot's text alternative): it writes at
+ * once when no pointer is down, and otherwise once, with the newest value, when the pointer lifts.
+ */
+export function writtenAfterLift<T>(write: (value: T) => void): (value: T) => void {
+  let pending: { value: T } | null = null;
+  return (value) => {
+    if (!down) return write(value);
+    if (!pending) {
+      const stop = onPointerLift(() => {
+        stop();
+        const { value: newest } = pending!;
+        pending = null;
+        write(newest);
+      });
+    }
+    pending = { value };
+  };
+}

@@ -321,6 +321,29 @@ test.describe('plots for those who cannot see them', () => {
     await expect.poll(async () => (await readings(perAxis)).rows.map((r) => r[2])).toEqual(ts.map((t) => formatNumber(evalPoly(moved, t), 3)));
   });
 
+  test('a pointer drag leaves the per-axis read-out as it was, and writes it with the new values once the pointer lifts', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'degree');
+    const perAxis = page.locator('[data-view="per-axis"]');
+    const line = perAxis.locator('.fn-line').first();
+    const before = { readings: await readings(perAxis), line: await line.getAttribute('d') };
+    const handle = page.locator('[data-view="curve"] .handle[data-id="p0"]');
+    await handle.scrollIntoViewIfNeeded();
+    const box = (await handle.locator('.handle-dot').boundingBox())!;
+    const [x0, y0] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(x0 + 6 * i, y0 - 9 * i);
+    // The plot in sight follows the drag; its hidden read-out waits.
+    await expect(line).not.toHaveAttribute('d', before.line!);
+    expect(await readings(perAxis)).toEqual(before.readings);
+    await page.mouse.up();
+    const [x, y] = (await handle.getAttribute('aria-valuetext'))!.match(/-?\d+(\.\d+)?/g)!.slice(-2).map(Number);
+    // At t = 0 the one polynomial is P0 itself.
+    await expect.poll(async () => (await readings(perAxis)).rows[0]!.slice(1).map(Number)).toEqual([x, y]);
+    expect((await readings(perAxis)).rows[0]).not.toEqual(before.readings.rows[0]);
+  });
+
   for (const id of LESSONS) {
     test(`${id}: every plot has a text alternative naming what it shows`, async ({ page, errors }) => {
       void errors;

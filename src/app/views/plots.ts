@@ -4,6 +4,7 @@
  */
 import { interleavedToPoints, rescalePoly, sampleCubic } from '../../core';
 import { formatNumber } from '../format';
+import { writtenAfterLift } from '../pointer';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
@@ -84,32 +85,47 @@ function createPlot(root: HTMLElement, label: string) {
 }
 
 /**
- * The plot's text alternative: a table, hidden from sight, of each function's value at the t
- * the model read it (both ends and the middle), headed by the functions' names.
+ * Writes a table of a head row and body rows, each row headed by its first cell. A drag changes
+ * the values every frame and rarely the table's layout (its head and the rows' lengths): the
+ * cells are built again only for that, and otherwise keep their nodes and change their text.
  */
-function createReadings(root: HTMLElement, caption: string) {
-  const table = el('table', { attrs: { 'data-role': 'plot-readings' } });
-  const wrap = el('div', { className: 'visually-hidden' }, table);
-  root.append(wrap);
+function createTableWriter(table: HTMLTableElement, caption?: string) {
   let layout = '';
   let cells: HTMLElement[] = [];
-  return (names: string[], readings: PlotReading[] = []) => {
-    const rows = readings.map((r) => [formatNumber(r.t), ...r.values.map((v) => formatNumber(v, 3))]);
-    // A drag changes the values every frame, rarely the table's layout: rebuild only for that.
-    const nextLayout = JSON.stringify([names, rows.map((r) => r.length)]);
+  return (head: readonly string[], rows: readonly (readonly string[])[]) => {
+    const nextLayout = JSON.stringify([head, rows.map((r) => r.length)]);
     if (nextLayout !== layout) {
       layout = nextLayout;
-      wrap.hidden = rows.length === 0;
       const body = rows.map((r) => el('tr', {}, el('th', { attrs: { scope: 'row' } }), ...r.slice(1).map(() => el('td'))));
       table.replaceChildren(
-        el('caption', { text: caption }),
-        el('thead', {}, el('tr', {}, ...['t', ...names].map((n) => el('th', { text: n, attrs: { scope: 'col' } })))),
+        ...(caption ? [el('caption', { text: caption })] : []),
+        // An empty corner is no header: a blank <th> would be announced as one.
+        el('thead', {}, el('tr', {}, ...head.map((h) => (h ? el('th', { text: h, attrs: { scope: 'col' } }) : el('td'))))),
         el('tbody', {}, ...body),
       );
       cells = body.flatMap((tr) => [...tr.children] as HTMLElement[]);
     }
     rows.flat().forEach((text, i) => setText(cells[i]!, text));
   };
+}
+
+/**
+ * The plot's text alternative: a table, hidden from sight, of each function's value at the t
+ * the model read it (both ends and the middle), headed by the functions' names. A pointer drag
+ * changes the values every frame and no one reads them meanwhile, so they are written when the
+ * pointer lifts: laying out the hidden text was 0.27 ms of Why cubics' 1.9 ms per move.
+ */
+function createReadings(root: HTMLElement, caption: string) {
+  const table = el('table', { attrs: { 'data-role': 'plot-readings' } });
+  const wrap = el('div', { className: 'visually-hidden' }, table);
+  root.append(wrap);
+  const writeTable = createTableWriter(table, caption);
+  const write = writtenAfterLift(([names, readings]: [string[], PlotReading[]]) => {
+    const rows = readings.map((r) => [formatNumber(r.t), ...r.values.map((v) => formatNumber(v, 3))]);
+    setHidden(wrap, rows.length === 0);
+    writeTable(['t', ...names], rows);
+  });
+  return (names: string[], readings: PlotReading[] = []) => write([names, readings]);
 }
 
 /**
@@ -287,10 +303,10 @@ function createNotes(root: HTMLElement) {
   const notes = el('ul', { className: 'notes' });
   root.append(badges, warning, table, notes);
   // A drag changes the badges' details and sometimes a verdict, and the numbers in the notes; the
-  // table is rebuilt only when its content changes, and each badge and note keeps its nodes
+  // table keeps its cells while its headings and rows stay, and each badge and note keeps its nodes
   // (a note built anew each frame was styled and shaped anew: Drawing rebuilt its list every move).
   const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; detail: HTMLElement }[] = [];
-  let tableKey = '';
+  const writeTable = createTableWriter(table);
   return {
     update(model: LessonModel) {
       const shown = model.badges ?? [];
@@ -314,15 +330,7 @@ function createNotes(root: HTMLElement) {
       });
       setText(warning, model.warning ?? '');
       setHidden(warning, !model.warning);
-      const nextTable = model.table ? JSON.stringify(model.table) : '';
-      if (model.table && nextTable !== tableKey) {
-        table.replaceChildren(
-          // An empty corner is no header: a blank <th> would be announced as one.
-          el('thead', {}, el('tr', {}, ...model.table.head.map((h) => (h ? el('th', { text: h, attrs: { scope: 'col' } }) : el('td'))))),
-          el('tbody', {}, ...model.table.rows.map((r) => el('tr', {}, ...r.map((c, i) => (i === 0 ? el('th', { text: c, attrs: { scope: 'row' } }) : el('td', { text: c })))))),
-        );
-      }
-      tableKey = nextTable;
+      if (model.table) writeTable(model.table.head, model.table.rows);
       setHidden(table, !model.table);
       setTexts(notes, model.notes ?? [], () => el('li'));
     },
