@@ -22,7 +22,13 @@ function boundOnUnit(p: readonly number[]): number {
 
 /** A bound on the size of the curve's fourth derivative over [0, 1]. */
 function fourthDerivativeBound(coefficients: AxisCoefficients): number {
-  return Math.hypot(...coefficients.map((axis) => boundOnUnit([0, 1, 2, 3].reduce((p) => derivativeFloat(p), axis))));
+  return Math.hypot(
+    ...coefficients.map((axis) => {
+      let p: readonly number[] = axis;
+      for (let k = 0; k < 4; k++) p = derivativeFloat(p);
+      return boundOnUnit(p);
+    }),
+  );
 }
 
 /**
@@ -39,6 +45,7 @@ function fourthDerivativeBound(coefficients: AxisCoefficients): number {
 export function cubicPieces(coefficients: AxisCoefficients, tolerance: number, maxPieces = 64): number[][] {
   requireFinite(tolerance, 'tolerance');
   if (tolerance <= 0) throw new SplineError('bad-argument', `The tolerance must be above 0; got ${tolerance}.`);
+  if (!Number.isInteger(maxPieces) || maxPieces < 1) throw new SplineError('bad-argument', `The most pieces allowed must be a whole number of at least 1; got ${maxPieces}.`);
   if (coefficients.length === 0) throw new SplineError('wrong-length', 'A curve needs at least one coordinate.');
   if (coefficients.every((axis) => axis.length <= 4)) {
     // Up to degree 3, p⁗ = 0: one piece, the curve's own Bézier points (the case every spline segment is in).

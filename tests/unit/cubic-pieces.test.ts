@@ -61,8 +61,9 @@ describe('cubic pieces of a polynomial curve', () => {
     expect(pieces(1e-9, 20)).toBe(20);
   });
 
-  it('refuse a tolerance that is not above 0, and a curve with no coordinate', () => {
+  it('refuse a tolerance that is not above 0, a limit that is not a whole number from 1, and a curve with no coordinate', () => {
     for (const tolerance of [0, -1, Number.NaN, Number.POSITIVE_INFINITY]) expect(() => cubicPieces([[1, 2, 3, 4, 5]], tolerance)).toThrow(SplineError);
     expect(() => cubicPieces([], 0.1)).toThrow(SplineError);
+    for (const limit of [0, 2.5, -3]) expect(() => cubicPieces([[1, 2, 3, 4, 5]], 0.1, limit)).toThrow(SplineError);
   });
 });
