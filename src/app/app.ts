@@ -6,7 +6,7 @@ import { allLessons, getLesson, lessonSteps, type LessonDefinition } from './les
 import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
 import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
 import { isOwnUrlState, rememberUrlState } from './persist';
-import { isPointerDown, onPointerLift } from './pointer';
+import { writtenAfterLift } from './pointer';
 import { decodeState, encodeState } from './share';
 import { mountLesson, toc, type MountedLesson } from './shell';
 import { EXERCISES_ROUTE } from './exercises/registry';
@@ -92,7 +92,6 @@ export function startApp(app: HTMLElement): void {
   let mounted: { lesson: LessonDefinition; view: MountedLesson } | null = null;
   let step: number | null = null;
   let urlTimer = 0;
-  let urlAfterLift = false;
 
   const currentRoute = (): Route => parseRoute(location.hash);
 
@@ -113,17 +112,12 @@ export function startApp(app: HTMLElement): void {
    * drag the link is written when the pointer lifts: replacing the URL took 5–8 ms here, a
    * dropped frame once a second.
    */
+  const writeUrlWhenUp = writtenAfterLift<void>(writeUrl);
   const syncUrl = () => {
-    if (urlTimer || urlAfterLift || !mounted) return;
+    if (urlTimer || !mounted) return;
     urlTimer = window.setTimeout(() => {
       urlTimer = 0;
-      if (!isPointerDown()) return writeUrl();
-      urlAfterLift = true;
-      const stop = onPointerLift(() => {
-        stop();
-        urlAfterLift = false;
-        writeUrl();
-      });
+      writeUrlWhenUp();
     }, URL_THROTTLE_MS);
   };
 

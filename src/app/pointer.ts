@@ -26,8 +26,9 @@ export function onPointerLift(listener: () => void): () => void {
 }
 
 /**
- * A writer for what no one reads while a pointer drags (a plot's text alternative): it writes at
- * once when no pointer is down, and otherwise once, with the newest value, when the pointer lifts.
+ * A writer for what no one reads while a pointer drags (a plot's text alternative, the link in the
+ * address bar): it writes at once when no pointer is down, and otherwise once, with the newest
+ * value, when the pointer lifts.
  */
 export function writtenAfterLift<T>(write: (value: T) => void): (value: T) => void {
   let pending: { value: T } | null = null;
