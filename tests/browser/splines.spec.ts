@@ -207,3 +207,25 @@ test.describe('Lagrange lesson', () => {
     expect(p1[2]).not.toBe('1');
   });
 });
+
+test.describe('dragging', () => {
+  test('a drag that scrolls the page midway still puts the point where the pointer lets go', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 600 });
+    await openLesson(page, 'bezier');
+    const dot = page.locator('[data-view="curve"] .handle[data-id="p2"] .handle-dot');
+    const [x, y] = await pressHandle(page, 'p2');
+    await page.mouse.move(x - 20, y + 20);
+    const scrolled = await page.evaluate(() => scrollY);
+    await page.mouse.wheel(0, 120);
+    await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(scrolled);
+    const shift = (await page.evaluate(() => scrollY)) - scrolled;
+    // The same spot of the plot is now `shift` pixels higher on the screen.
+    await page.mouse.move(x - 40, y + 40 - shift);
+    await page.mouse.up();
+    const box = (await dot.boundingBox())!;
+    // A pointer drag snaps to 1/20 of a unit: a few pixels at most on this plot.
+    expect(Math.abs(box.x + box.width / 2 - (x - 40))).toBeLessThan(6);
+    expect(Math.abs(box.y + box.height / 2 - (y + 40 - shift))).toBeLessThan(6);
+  });
+});

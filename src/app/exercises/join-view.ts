@@ -8,8 +8,8 @@
  */
 import { ParseError, readNumber, type Rational } from '../../core';
 import { formatNumber, pointValueText } from '../format';
-import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, type Frame } from '../views/frame';
-import { handlePointer } from '../views/handle-pointer';
+import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, type Frame } from '../views/frame';
+import { handlePointer, type ViewBoxPoint } from '../views/handle-pointer';
 import { el, setAttr, setAttrs, setText, svg, trackScreenScale } from '../views/registry';
 import type { FigureHandle, FigureScene, GridFigure } from './registry';
 
@@ -263,21 +263,18 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
 
   // ----- pointer: drag a handle, or pick one and then tap where it goes
 
-  const pointerWorld = (e: PointerEvent | MouseEvent): [number, number] => {
-    const pt = viewBoxPoint(plot, e);
-    return pt ? toWorld(frame, Math.min(W, Math.max(0, pt[0])), Math.min(H, Math.max(0, pt[1]))) : [0, 0];
-  };
+  const pointerWorld = (at: ViewBoxPoint): [number, number] => (at ? toWorld(frame, Math.min(W, Math.max(0, at[0])), Math.min(H, Math.max(0, at[1]))) : [0, 0]);
   // A touch that starts on a handle drags it; anywhere else it scrolls the page as usual.
   plot.addEventListener('touchstart', (e) => {
     if ((e.target as Element).closest('.handle')) e.preventDefault();
   }, { passive: false });
   const pointer = handlePointer(plot, figure, {
-    drag: (handle, e) => {
-      const next = spec.drag(values, handle, pointerWorld(e));
+    drag: (handle, at) => {
+      const next = spec.drag(values, handle, pointerWorld(at));
       if (next.some((row, i) => row.some((x, j) => !x.equals(values[i]![j]!)))) commit(next);
     },
-    place: (handle, e) => {
-      commit(spec.drag(values, handle, pointerWorld(e)));
+    place: (handle, at) => {
+      commit(spec.drag(values, handle, pointerWorld(at)));
       handleNodes.get(handle)?.focus();
     },
     selected: (handle) => handleNodes.forEach((node, key) => node.classList.toggle('selected', key === handle)),

@@ -3,9 +3,9 @@ import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, viewBoxPoint, xy, type Frame } from './frame';
+import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
-import { handlePointer } from './handle-pointer';
+import { handlePointer, type ViewBoxPoint } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 640;
@@ -108,16 +108,13 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   // Dividing by the whole number gives the double nearest the decimal (6 / 20 is 0.3), where
   // multiplying by 0.05 gave 0.30000000000000004 to the state, links and saved files.
   const snap = (x: number, free: boolean) => (free ? Number(x.toFixed(4)) : Math.round(x * SNAPS_PER_UNIT) / SNAPS_PER_UNIT);
-  /** Where the pointer is in world units, snapped unless `free`. */
-  const pointerWorld = (e: PointerEvent | MouseEvent, free: boolean): number[] => {
-    const pt = viewBoxPoint(plot, e);
-    return (pt ? toWorld(frame, pt[0], pt[1]) : [0, 0]).map((x) => snap(x, free));
-  };
+  /** A pointer's view-box point in world units, snapped unless `free`. */
+  const pointerWorld = (at: ViewBoxPoint, free: boolean): number[] => (at ? toWorld(frame, at[0], at[1]) : [0, 0]).map((x) => snap(x, free));
 
   const pointer = handlePointer(plot, root, {
     // Pointer moves come once per frame: drawn at once, not a frame callback later.
-    drag: (id, e) => move(id, pointerWorld(e, e.altKey), { now: true }),
-    place: (id, e) => move(id, pointerWorld(e, false)),
+    drag: (id, at, e) => move(id, pointerWorld(at, e.altKey), { now: true }),
+    place: (id, at) => move(id, pointerWorld(at, false)),
     selected: (id) => {
       handleNodes.forEach((node, key) => node.classList.toggle('selected', key === id));
       root.classList.toggle('has-selection', id !== null);

@@ -35,10 +35,13 @@ export function pathFromPoints(points: readonly (readonly number[])[], closed = 
   return closed ? `${body}Z` : body;
 }
 
-/** Where a pointer is in a plot's view-box units, or null while the plot is not laid out. */
-export function viewBoxPoint(plot: SVGSVGElement, e: MouseEvent): [number, number] | null {
-  const m = plot.getScreenCTM();
-  if (!m) return null;
-  const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
-  return [pt.x, pt.y];
+/** The map from client coordinates to a plot's view-box units, or null while the plot is not laid out. */
+export function clientToViewBox(plot: SVGSVGElement): DOMMatrixReadOnly | null {
+  return plot.getScreenCTM()?.inverse() ?? null;
 }
+
+/** Where a pointer is in a plot's view-box units, by a map from `clientToViewBox`. */
+export const viewBoxPoint = (map: DOMMatrixReadOnly, e: MouseEvent): [number, number] => [
+  map.a * e.clientX + map.c * e.clientY + map.e,
+  map.b * e.clientX + map.d * e.clientY + map.f,
+];
