@@ -32,7 +32,8 @@ export function startEmbed(app: HTMLElement): void {
   if (theme === 'transparent' || theme === 'light' || theme === 'dark') document.documentElement.dataset.theme = theme;
   document.body.classList.add('embed');
   const lesson = getLesson(route.lesson);
-  const post = (message: object) => window.parent !== window && window.parent.postMessage(message, '*');
+  const hosted = window.parent !== window;
+  const post = (message: object) => hosted && window.parent.postMessage(message, '*');
   if (!lesson) {
     app.append(el('p', { className: 'lesson-status', text: 'This embed names no known lesson. Check the lesson id after “#/”.' }));
     return;
@@ -51,7 +52,8 @@ export function startEmbed(app: HTMLElement): void {
   const mounted: MountedLesson = mountLesson(app, lesson, {
     only: route.views?.length ? route.views : lesson.views,
     persist: false,
-    onChange,
+    // Opened on its own, the page has no one to tell: working out `derived` would be for nobody.
+    ...(hosted ? { onChange } : {}),
     ...(decoded && 'state' in decoded ? { initial: decoded.state } : {}),
     ...(decoded && 'notice' in decoded ? { notice: decoded.notice } : {}),
   });
