@@ -92,8 +92,9 @@ export const bezier = defineLesson({
     if (state.options.showHull) overlays.push({ kind: 'hull', points: convexHull(pts), closed: true });
     if (state.options.showConstruction) levels.slice(1, -1).forEach((level) => overlays.push({ kind: 'construction', points: level }));
 
+    const segment = isCubic ? segmentCoefficients('bezier', pts) : null;
     const shapes: CurveShape[] = [
-      isCubic ? { id: 'curve', segments: [segmentCoefficients('bezier', pts)], role: 'main' } : { id: 'curve', polyline: samples(), role: 'main' },
+      segment ? { id: 'curve', segments: [segment], role: 'main' } : { id: 'curve', polyline: samples(), role: 'main' },
     ];
     const transform = TRANSFORMS[String(state.options.transform)] ?? TRANSFORMS.none!;
     let affineGap = 0;
@@ -125,7 +126,7 @@ export const bezier = defineLesson({
       ];
     };
     const point = levels[levels.length - 1]![0]!;
-    const marker = isCubic ? markerAt(segmentCoefficients('bezier', pts), state.t) : { point, tangent: bernsteinTangent(pts, state.t) };
+    const marker = segment ? markerAt(segment, state.t) : { point, tangent: bernsteinTangent(pts, state.t) };
 
     const scene = lazy(
       {
@@ -140,14 +141,14 @@ export const bezier = defineLesson({
     return lazy(
       {
         scene,
-        ...(isCubic ? { system: systemModel('bezier', pts) } : {}),
         notes: [
           'Raising the degree adds a control point without changing the curve: each new point is a blend of two old ones.',
           isCubic ? 'The basis matrix is the Hermite one fed with P(0) = p0, P(1) = p3, P′(0) = 3(p1 − p0), P′(1) = 3(p3 − p2).' : 'The matrix views apply to the cubic (4 points); press Reset to return to it.',
           state.options.transform === 'none' ? 'Choose an affine map to compare the curve of the mapped points with the mapped curve.' : `Dashed grey: the original curve mapped point by point. Purple: the curve of the mapped control points. They coincide (${transform.label}).`,
         ],
       },
-      { blending: () => bernsteinBlending(n, state.t), badges },
+      // The system too is worked out when read: the curve-only embed never reads it.
+      { blending: () => bernsteinBlending(n, state.t), badges, ...(isCubic ? { system: () => systemModel('bezier', pts) } : {}) },
     );
   },
 });
