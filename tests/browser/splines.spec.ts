@@ -105,6 +105,27 @@ test.describe('Bézier lesson', () => {
     expect((await tableText(page))[1]).not.toEqual(start[1]);
   });
 
+  test('during a drag a table in sight follows at a reading pace, and holds the point where the pointer rests', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 1400 });
+    await openLesson(page, 'bezier');
+    const table = page.locator('[data-view="curve"] .point-table');
+    // The premise at this size: the fields are in sight.
+    expect(await table.locator('input').last().evaluate((node) => node.getBoundingClientRect().bottom <= innerHeight)).toBe(true);
+    const start = await tableText(page);
+    const [x, y] = await pressHandle(page, 'p1');
+    for (let i = 1; i <= 12; i++) await page.mouse.move(x + 6 * i, y + 4 * i);
+    // The pointer rests, still down: the last position reaches the table without another move.
+    await expect(table).not.toHaveAttribute('aria-busy');
+    const resting = await tableText(page);
+    expect(resting[1]).not.toEqual(start[1]);
+    await page.mouse.up();
+    await expect(table).not.toHaveAttribute('aria-busy');
+    expect(await tableText(page)).toEqual(resting);
+    const said = (await page.locator('[data-view="curve"] .handle[data-id="p1"]').getAttribute('aria-valuetext'))!.match(/x (\S+), y (\S+)/)!.slice(1);
+    expect(resting[1]).toEqual(said);
+  });
+
   test('the properties hold live, including affine invariance', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'bezier');

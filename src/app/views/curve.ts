@@ -15,6 +15,8 @@ const PAD = 24;
 const SNAPS_PER_UNIT = 20;
 const KEY_STEP = 0.1;
 const KEY_STEP_LARGE = 1;
+/** How often a drag writes the table of exact values while it is in sight: eight times a second. */
+const TABLE_PACE_MS = 125;
 const frameFor = (bounds: [number, number, number, number]): Frame => fitFrame(bounds, { width: W, height: H, pad: PAD });
 
 function niceStep(span: number): number {
@@ -409,6 +411,26 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   // Its fields, not its caption: at 1920×1080 the caption alone shows below the plot.
   const table = { panel: tableWrap, sight: tableBody, refresh: () => drawTable(tableState) };
   const tableWaiting = createWaiting([table]);
+  /**
+   * During a drag, a table in sight is written at a reader's pace, not every frame: digits that
+   * change sixty times a second cannot be read, and each field written costs its layout (0.73 →
+   * 0.70 ms per move in the lone-curve embed). In between it waits, busy; the newest value is
+   * written one interval after the last, and at the lift.
+   */
+  let tableWrittenAt = -Infinity;
+  let tableDue = 0;
+  function showTable() {
+    clearTimeout(tableDue);
+    tableDue = 0;
+    tableWrittenAt = performance.now();
+    tableWaiting.show(table);
+  }
+  function showTableAtPace() {
+    const wait = TABLE_PACE_MS - (performance.now() - tableWrittenAt);
+    if (wait <= 0) return showTable();
+    tableWaiting.wait(table);
+    tableDue ||= window.setTimeout(showTable, wait);
+  }
 
   function commitField(input: HTMLInputElement, row: number, axis: number) {
     const state = ctx.getState();
@@ -474,7 +496,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   plot.prepend(defs);
 
   return {
-    dispose: () => tableWaiting.dispose(),
+    dispose: () => {
+      clearTimeout(tableDue);
+      tableWaiting.dispose();
+    },
     update(model: import('../model/types').LessonModel, state: LessonState) {
       const scene = model.scene;
       if (!scene) return;
@@ -486,8 +511,9 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawMarker(scene);
       drawHandles(scene);
       tableState = state;
-      if (pointer.isDragging() && tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
-      else tableWaiting.show(table);
+      if (!pointer.isDragging()) showTable();
+      else if (tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
+      else showTableAtPace();
       drawReadouts(scene.readouts ?? []);
       drawLegend(scene);
       const [tMin, tMax] = scene.tRange ?? [0, 1];
