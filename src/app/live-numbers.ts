@@ -18,7 +18,8 @@ import { setText } from './views/registry';
  * The room grows when a value needs more of it (the formula is laid out then) and does not
  * shrink until the pointer lifts, so nothing in the formula shifts sideways as the digits
  * change. When the pointer lifts every number shows its own digits again, as a fresh typeset
- * would.
+ * would. A block of plain text marked `.live-numbers` (the curve view's readout) keeps its
+ * numbers the same way.
  */
 
 interface Face {
@@ -59,8 +60,8 @@ export function setNumber(span: HTMLElement, text: string): void {
   shifted.add(held.host);
 }
 
-/** The formula block a node of KaTeX's output is in. */
-const hostOf = (node: Element): HTMLElement | null => node.closest<HTMLElement>('[data-tex]');
+/** Where a number's face is drawn: the formula block it is in (tex.ts), or a `.live-numbers` block of text (the curve view's readout). */
+const hostOf = (node: Element): HTMLElement | null => node.closest<HTMLElement>('[data-tex], .live-numbers');
 
 /** Where a host's own pixels start on screen, and how many screen pixels each one takes. */
 interface Origin {
@@ -181,8 +182,8 @@ export function holdNumbers(): void {
   const origin = originsOf();
   const sizes = spans.map((span) => {
     const host = hostOf(span);
-    const { fontFamily, fontSize, fontStyle, fontWeight, color } = getComputedStyle(span);
-    return { host, origin: host && origin(host), rect: span.getBoundingClientRect(), font: { fontFamily, fontSize, fontStyle, fontWeight, color } };
+    const { fontFamily, fontSize, fontStyle, fontWeight, fontVariantNumeric, color } = getComputedStyle(span);
+    return { host, origin: host && origin(host), rect: span.getBoundingClientRect(), font: { fontFamily, fontSize, fontStyle, fontWeight, fontVariantNumeric, color } };
   });
   const entrySizes = entries.map((wrapper) => {
     const host = hostOf(wrapper);

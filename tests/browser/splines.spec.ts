@@ -1,6 +1,7 @@
 // Catmull-Rom, Bézier, continuity and Lagrange lessons, driven as a student would.
-import { cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
-import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, tableText, test } from './fixtures';
+import { bezierPoint, cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
+import { dragHandle, expect, firstFrame, lendFaceHelpers, openLesson, pressHandle, shownCoefficients, tablePoints, tableText, test, type FaceHelpers } from './fixtures';
+import { formatNumber } from '../../src/app/format';
 import type { Page } from '@playwright/test';
 
 const badge = (page: Page, label: string) => page.locator(`[data-badge="${label}"]`);
@@ -124,6 +125,37 @@ test.describe('Bézier lesson', () => {
     expect(await tableText(page)).toEqual(resting);
     const said = (await page.locator('[data-view="curve"] .handle[data-id="p1"]').getAttribute('aria-valuetext'))!.match(/x (\S+), y (\S+)/)!.slice(1);
     expect(resting[1]).toEqual(said);
+  });
+
+  test('during a drag the readout changes its numbers on faces over the line, and reads as plain text after the lift', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'bezier');
+    await lendFaceHelpers(page);
+    const readout = page.locator('[data-role="t-readout"]');
+    await expect(readout).toHaveText(/^t = 0\.4 · B\(t\) = \(\S+, \S+\) · arrow: velocity ÷ 3$/);
+    const words = () => readout.evaluate((node) => [...node.childNodes].filter((n) => n.nodeType === Node.TEXT_NODE).map((n) => n.textContent));
+    const wordsBefore = await words();
+    const [x, y] = await pressHandle(page, 'p1');
+    for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
+    // x and y of B(0.4) changed and show on faces over their unseen digits; t did not, and has none.
+    const faces = await readout.evaluate((node) =>
+      [...node.querySelectorAll(':scope > span:not(.live-face)')].map((span) => {
+        const face = [...node.querySelectorAll(':scope > .live-face')].sort((a, b) => (window as unknown as FaceHelpers).faceOffset(span, a) - (window as unknown as FaceHelpers).faceOffset(span, b))[0];
+        return span.classList.contains('live-room') && face ? { text: face.textContent, offset: (window as unknown as FaceHelpers).faceOffset(span, face) } : null;
+      }),
+    );
+    expect(faces[0]).toBeNull();
+    expect(faces.slice(1).every((f) => f !== null && f.offset < 1)).toBe(true);
+    expect(await words()).toEqual(wordsBefore);
+    await page.mouse.up();
+    await expect(readout.locator('.live-face')).toHaveCount(0);
+    // What the faces showed last is the core's point at t for the points the drag left.
+    const pts = await tablePoints(page);
+    const point = bezierPoint(pts, 0.4);
+    const said = `(${point.map((v) => formatNumber(v)).join(', ')})`;
+    await expect(readout).toHaveText(`t = 0.4 · B(t) = ${said} · arrow: velocity ÷ 3`);
+    expect(`(${faces.slice(1).map((f) => f!.text).join(', ')})`).toBe(said);
   });
 
   test('the properties hold live, including affine invariance', async ({ page, errors }) => {

@@ -5,6 +5,7 @@ import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
+import { setNumber } from '../live-numbers';
 import { handlePointer, type ViewBoxPoint } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
@@ -73,7 +74,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const tText = el('span', { text: 't' });
   const tInput = el('input', { attrs: { type: 'range', min: '0', max: '1', step: '0.01', 'data-role': 't-slider' } });
   tLabel.append(tText, tInput);
-  const tReadout = el('output', { className: 't-readout', attrs: { 'data-role': 't-readout' } });
+  const tReadout = el('output', { className: 't-readout live-numbers', attrs: { 'data-role': 't-readout' } });
   const play = el('button', { className: 'btn', text: 'Play', attrs: { type: 'button', 'aria-pressed': 'false', 'data-role': 'play' } });
   tRow.append(tLabel, play);
 
@@ -352,6 +353,34 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     setText(title, `${lesson.title}: curve. ${scene.handles.map((h) => describeHandle(h, projection)).join('; ')}.${markerText}`);
   }
 
+  /**
+   * The readout under the plot keeps its words and writes only its numbers, each by setNumber:
+   * during a drag a number that changes gets a face of its own (live-numbers.ts), so the line
+   * around it is not laid out again. Laying out that line was 0.05–0.14 ms of a drag's move.
+   */
+  let readoutKey: string | null = null;
+  let readoutNumbers: HTMLElement[] = [];
+  /** What each number last showed: one that did not change is not written, and gets no face. */
+  let readoutShown: string[] = [];
+  function drawTReadout(scene: CurveScene, t: number) {
+    const marker = scene.marker;
+    const numbers = [formatNumber(t, 2), ...(marker?.point.map((x) => formatNumber(x)) ?? [])];
+    const key = marker ? `${marker.label}|${marker.point.length}` : '';
+    if (key !== readoutKey) {
+      readoutKey = key;
+      readoutNumbers = numbers.map(() => el('span'));
+      readoutShown = [];
+      const [tNumber, ...coords] = readoutNumbers;
+      const point = marker ? [` · ${marker.label} = (`, ...coords.flatMap((span, k) => (k ? [', ', span] : [span])), ') · arrow: velocity ÷ 3'] : [];
+      tReadout.replaceChildren('t = ', tNumber!, ...point);
+    }
+    numbers.forEach((text, i) => {
+      if (readoutShown[i] === text) return;
+      readoutShown[i] = text;
+      setNumber(readoutNumbers[i]!, text);
+    });
+  }
+
   /** A table row takes the colour of the handle it edits (its row index if none). */
   const rowColor = (row: number) => handles.find((h) => h.row === row)?.color ?? row % 4;
   const tableInputs = new Map<string, HTMLInputElement>();
@@ -525,7 +554,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(t)}`);
       if (pointer.isDragging()) unspoken = { scene, t };
       else describeScene(scene, t);
-      setText(tReadout, scene.marker ? `t = ${formatNumber(t, 2)} · ${scene.marker.label} = ${formatPoint(scene.marker.point)} · arrow: velocity ÷ 3` : `t = ${formatNumber(t, 2)}`);
+      drawTReadout(scene, t);
       setHidden(tRow, !scene.marker);
       setHidden(tReadout, !scene.marker);
     },
