@@ -124,6 +124,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     },
     ended: () => {
       if (unspoken) describeScene(unspoken.scene, unspoken.t);
+      // The lift writes the table at once: a paced write still due would only write it again.
+      cancelPacedTable();
       tableWaiting.catchUp(true);
     },
   });
@@ -448,9 +450,13 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
    */
   let tableWrittenAt = -Infinity;
   let tableDue = 0;
-  function showTable() {
+  /** Drops the paced write that is due, if one is: whatever writes the table instead makes it needless. */
+  function cancelPacedTable() {
     clearTimeout(tableDue);
     tableDue = 0;
+  }
+  function showTable() {
+    cancelPacedTable();
     tableWrittenAt = performance.now();
     tableWaiting.show(table);
   }
@@ -526,7 +532,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   return {
     dispose: () => {
-      clearTimeout(tableDue);
+      cancelPacedTable();
       tableWaiting.dispose();
     },
     update(model: import('../model/types').LessonModel, state: LessonState) {
