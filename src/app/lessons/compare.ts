@@ -87,27 +87,34 @@ function nearestOn(coefficients: readonly (readonly number[])[], p: readonly num
 }
 
 /**
- * Whether the curve as drawn comes within `tolerance` of p. First the parameters where a piece
- * is built to pass (its nodes); then, for a pass anywhere else, every span between samples
- * that could hold one: on a span of width h, with speed at most L, the curve is at least
- * (d₀ + d₁)/2 − L·h/2 from p, where d₀, d₁ are the distances at its ends (`reaches` holds
- * each piece's L·h/2). Only the spans that bound does not rule out are refined. This runs for every point and piece on every frame of a drag.
+ * Whether some t in [a, b] brings the piece within `tolerance` of p, given the distances dₐ, d_b
+ * at the span's ends. With speed at most L, the curve on the span is at least
+ * (dₐ + d_b)/2 − L·(b − a)/2 from p (`halfSpeed` is L/2), so a span that bound keeps off is
+ * ruled out whole; any other is halved, down to SAMPLES_PER_PIECE spans per piece, where the
+ * nearest t is searched for. Far from p one test rules out a whole piece; near it the halving
+ * visits the few spans that matter: a fraction of testing every span, with the same answer.
  */
-function comesWithin(pieces: readonly Piece[], reaches: readonly number[], p: readonly number[], tolerance: number): boolean {
+function spanComesWithin(coefficients: Piece['coefficients'], p: readonly number[], halfSpeed: number, tolerance: number, a: number, da: number, b: number, db: number): boolean {
+  if ((da + db) / 2 - halfSpeed * (b - a) > tolerance) return false;
+  if (b - a <= 1 / SAMPLES_PER_PIECE) return nearestOn(coefficients, p, a, b) <= tolerance ** 2;
+  const m = (a + b) / 2;
+  const dm = Math.sqrt(squaredDistance(coefficients, p, m));
+  if (dm <= tolerance) return true;
+  return spanComesWithin(coefficients, p, halfSpeed, tolerance, a, da, m, dm) || spanComesWithin(coefficients, p, halfSpeed, tolerance, m, dm, b, db);
+}
+
+/**
+ * Whether the curve as drawn comes within `tolerance` of p: first at the parameters where a
+ * piece is built to pass (its nodes), then anywhere else on it (`halfSpeeds` holds each piece's
+ * speed bound L/2). This runs for every point and piece on every frame of a drag.
+ */
+function comesWithin(pieces: readonly Piece[], halfSpeeds: readonly number[], p: readonly number[], tolerance: number): boolean {
   const within = (coefficients: Piece['coefficients'], t: number) => squaredDistance(coefficients, p, t) <= tolerance ** 2;
   if (pieces.some(({ coefficients, nodes }) => nodes.some((t) => within(coefficients, t)))) return true;
-  const h = 1 / SAMPLES_PER_PIECE;
-  for (const [j, { coefficients }] of pieces.entries()) {
-    const reach = reaches[j]!;
-    let before = Math.sqrt(squaredDistance(coefficients, p, 0));
-    for (let s = 1; s <= SAMPLES_PER_PIECE; s++) {
-      const after = Math.sqrt(squaredDistance(coefficients, p, s * h));
-      if (after <= tolerance) return true;
-      if ((before + after) / 2 - reach <= tolerance && nearestOn(coefficients, p, (s - 1) * h, s * h) <= tolerance ** 2) return true;
-      before = after;
-    }
-  }
-  return false;
+  return pieces.some(({ coefficients }, j) => {
+    const [d0, d1] = [0, 1].map((t) => Math.sqrt(squaredDistance(coefficients, p, t))) as [number, number];
+    return d0 <= tolerance || d1 <= tolerance || spanComesWithin(coefficients, p, halfSpeeds[j]!, tolerance, 0, d0, 1, d1);
+  });
 }
 
 const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
@@ -127,8 +134,8 @@ interface Measured {
 function measure(family: Family, points: Points, tolerance: number): Measured {
   const pieces = family.pieces(points);
   // The speed bound belongs to the piece: found once, not once per point.
-  const reaches = pieces.map(({ coefficients }) => speedBound(coefficients) / (2 * SAMPLES_PER_PIECE));
-  const through = range(0, points.length).filter((i) => comesWithin(pieces, reaches, points[i]!, tolerance));
+  const halfSpeeds = pieces.map(({ coefficients }) => speedBound(coefficients) / 2);
+  const through = range(0, points.length).filter((i) => comesWithin(pieces, halfSpeeds, points[i]!, tolerance));
   const joins = pieces.slice(1).map((b, j) => continuityAtJoin(pieces[j]!.coefficients, b.coefficients));
   return {
     family, pieces, through, joins,
