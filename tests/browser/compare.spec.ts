@@ -1,6 +1,6 @@
 import type { Page } from '@playwright/test';
 import { continuityAtJoin, cubicCoefficients, type CubicKind } from '../../src/core';
-import { dragHandle, expect, openLesson, test, tablePoints } from './fixtures';
+import { dragHandle, expect, openLesson, pressHandle, test, tablePoints } from './fixtures';
 
 const segment = (kind: CubicKind, geometry: number[][]) => [0, 1].map((k) => cubicCoefficients(kind, geometry.map((p) => p[k]!)));
 
@@ -108,5 +108,24 @@ test.describe('Four curves lesson', () => {
       expect(await highlighted(page, 'lagrange')).toEqual([0]);
       await expect(page.locator('[data-view="curve"] .readouts')).toContainText(`Pieces that depend on P${handle.slice(1)} are highlighted`);
     }
+  });
+
+  test('the highlight note that a drag brings grows its held panel: nothing is clipped', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'compare');
+    const readouts = page.locator('[data-view="curve"] .readouts');
+    const heightBefore = (await readouts.boundingBox())!.height;
+    const [x, y] = await pressHandle(page, 'p3');
+    for (let i = 1; i <= 4; i++) await page.mouse.move(x + 6 * i, y - 4 * i);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    // The note is new text in a box held at its height from before the drag.
+    await expect(readouts).toContainText('Pieces that depend on P3 are highlighted');
+    expect((await readouts.boundingBox())!.height).toBeGreaterThan(heightBefore);
+    const clipped = await page
+      .locator('.views-grid > [data-view].held, .views-grid > [data-view] .held')
+      .evaluateAll((nodes) => nodes.filter((n) => n.scrollHeight > n.clientHeight + 1).map((n) => n.className));
+    expect(clipped).toEqual([]);
+    await page.mouse.up();
   });
 });

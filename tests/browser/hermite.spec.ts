@@ -158,6 +158,9 @@ test.describe('Hermite lesson', () => {
     await page.mouse.move(x + 90, y - 61);
     await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
     expect((await boxes()).filter((p) => p.clipped).map((p) => p.view)).toEqual([]);
+    // Nor does any box held inside a panel (each is asked only after a change in it).
+    const clippedInside = await page.locator('.views-grid > [data-view] .held').evaluateAll((nodes) => nodes.filter((n) => n.scrollHeight > n.clientHeight + 1).map((n) => n.className));
+    expect(clippedInside).toEqual([]);
     await page.mouse.up();
     const after = await boxes();
     expect(after.map((p) => [p.held, p.inline])).toEqual(after.map(() => [false, '']));
