@@ -19,9 +19,10 @@ import {
 import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { blendingModel, markerAt, segmentCoefficients, systemModel } from '../model/cubic';
+import { lazy } from '../model/lazy';
 import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
 import { locate } from '../model/spline';
-import type { Badge, BlendingModel, CurveShape, Handle, LessonModel, PerAxisModel } from '../model/types';
+import type { Badge, BlendingModel, CurveScene, CurveShape, Handle, LessonModel, PerAxisModel } from '../model/types';
 
 const POINT_COUNT = 7;
 const SEGMENT_COUNT = POINT_COUNT - 3;
@@ -133,10 +134,9 @@ function deriveUniform(state: LessonState): LessonModel {
         : `C${join.C < 0 ? '—' : join.C}; the third derivative jumps by ${formatPoint(join.differences[3]!)}`,
     };
   });
-  const system = systemModel('bspline', geometry);
   const selected = segments[first]!;
-  return {
-    scene: {
+  const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
+    {
       shapes,
       handles: handlesFor(state, (p) => (p >= first && p < first + 4 ? p - first : NEUTRAL)),
       overlays: [
@@ -144,16 +144,17 @@ function deriveUniform(state: LessonState): LessonModel {
         { kind: 'hull', points: convexHull(geometry), closed: true },
       ],
       marker: { ...marker, label: 'P(t)' },
-      bounds: fitBounds([...pts, ...curveSamples(segments)]),
       tRange: [0, SEGMENT_COUNT],
       readouts: [
         `t = ${formatNumber(state.t, 2)} is segment ${index + 1} at local t = ${formatNumber(t, 2)}`,
         `Segment ${i} reads ${geometry.map((_, j) => pointLabel(first + j)).join(', ')}; it starts at ${formatPoint(pointAt(selected, 0))}, not at ${pointLabel(i)} ${formatPoint(pts[i]!)}`,
       ],
     },
-    system: { ...system, geometryLabels: geometry.map((_, j) => `p_{${first + j}}`) },
-    blending: blendingModel('bspline', t, undefined, ['B_0', 'B_1', 'B_2', 'B_3']),
-    perAxis: perAxisModel(segments, state.t),
+    { bounds: () => fitBounds([...pts, ...curveSamples(segments)]) },
+  );
+  const model = {
+    scene,
+    system: systemModel('bspline', geometry, undefined, geometry.map((_, j) => `p_{${first + j}}`)),
     badges,
     notes: [
       `The joint equations are averages: segment ${i} starts at (p${first} + 4p${i} + p${i + 1})/6 and leaves it with velocity (p${i + 1} − p${first})/2. Its neighbour ends with exactly these numbers, since it reads three of the same four points.`,
@@ -163,6 +164,10 @@ function deriveUniform(state: LessonState): LessonModel {
       'The blending weights at t are never negative and add up to 1, so each segment lies inside the shaded hull of its four points.',
     ],
   };
+  return lazy(model, {
+    blending: () => blendingModel('bspline', t, undefined, ['B_0', 'B_1', 'B_2', 'B_3']),
+    perAxis: () => perAxisModel(segments, state.t),
+  });
 }
 
 /** Parameters for sampling: evenly spread, plus every knot so corners land on a vertex. */

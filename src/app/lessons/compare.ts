@@ -1,9 +1,10 @@
 import { continuityAtJoin, derivativeFloat, evalPoly, rescalePoly, type JoinContinuity } from '../../core';
 import { defineLesson, withPoint } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
+import { lazy } from '../model/lazy';
 import { curveSamples, fitBounds } from '../model/scene';
 import { windowedSegments } from '../model/spline';
-import type { Badge, CurveShape, Handle } from '../model/types';
+import type { Badge, CurveScene, CurveShape, Handle } from '../model/types';
 import { polynomialThrough } from './degree';
 
 type Points = readonly (readonly number[])[];
@@ -204,15 +205,13 @@ export const compare = defineLesson({
       id: m.family.id, segments: m.pieces.map((p) => p.coefficients), role: 'alt', color: m.family.color, label: m.family.legend,
     }));
     const handles: Handle[] = points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: 4, kind: 'point', row: i }));
-    const allSamples = measured.flatMap((m) => curveSamples(m.pieces.map((p) => p.coefficients), 17));
     const movedSummary = measured.map((m) => `${m.family.name} ${dependents(m).length} of ${m.pieces.length}`).join(', ');
 
-    return {
-      scene: {
+    const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
+      {
         shapes: [...highlights, ...curves],
         handles,
         overlays: [{ kind: 'control', points: points.map((p) => [...p]) }],
-        bounds: fitBounds([...points, ...allSamples]),
         legend: true,
         readouts: [
           moved >= 0
@@ -221,6 +220,10 @@ export const compare = defineLesson({
           'Dashed grey: the control polygon P0 → P6',
         ],
       },
+      { bounds: () => fitBounds([...points, ...measured.flatMap((m) => curveSamples(m.pieces.map((p) => p.coefficients), 17))]) },
+    );
+    return {
+      scene,
       badges: [
         interpolationBadge(lagrange, n, 'interpolates'),
         interpolationBadge(catmullRom, n, 'interpolates'),

@@ -16,9 +16,10 @@ import {
 import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { plotReadings } from '../model/readings';
+import { lazy } from '../model/lazy';
 import { curveSamples, fitBounds } from '../model/scene';
 import { windowedSegments } from '../model/spline';
-import type { CurveShape, Handle, PerAxisModel } from '../model/types';
+import type { CurveScene, CurveShape, Handle, PerAxisModel } from '../model/types';
 
 const MIN_POINTS = 2;
 const MAX_POINTS = 25;
@@ -167,24 +168,23 @@ export const degree = defineLesson({
     const lo = [0, 1].map((k) => Math.min(...points.map((p) => p[k]!)));
     const hi = [0, 1].map((k) => Math.max(...points.map((p) => p[k]!)));
     const reach = WINDOW_REACH * Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, 1);
-    const reined = samples.map((s) => s.map((x, k) => Math.min(hi[k]! + reach, Math.max(lo[k]! - reach, x))));
+    const reined = () => samples.map((s) => s.map((x, k) => Math.min(hi[k]! + reach, Math.max(lo[k]! - reach, x))));
     const handles: Handle[] = points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: i % 4, kind: 'point', row: i }));
 
-    const perAxis: PerAxisModel = {
+    const perAxis = (): PerAxisModel => ({
       axes: values.map((_, k) => ({ name: AXIS_NAMES[k]!, color: k, polyline: params.map((u, s) => [u, samples[s]![k]!]) })),
       range: [0, last],
       t,
       readings: plotReadings([0, last], at),
-    };
+    });
     const polynomialOutside = farthestOutside(samples, points);
     const piecesOutside = farthestOutside(pieceSamples, points);
-    return {
-      scene: {
+    const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
+      {
         shapes,
         handles,
         overlays: [],
         marker: { point: at(t), tangent: values.map((v) => barycentricDerivative(nodes, v, weights, t)), label: 'P(t)' },
-        bounds: fitBounds([...points, ...pieceSamples, ...reined]),
         tRange: [0, last],
         legend: true,
         readouts: [
@@ -194,7 +194,10 @@ export const degree = defineLesson({
           `Lebesgue constant Λ ≈ ${rounded(lebesgue)}`,
         ],
       },
-      perAxis,
+      { bounds: () => fitBounds([...points, ...pieceSamples, ...reined()]) },
+    );
+    const model = {
+      scene,
       table: {
         head: ['', 'one polynomial', 'Catmull-Rom cubics'],
         rows: [
@@ -220,5 +223,6 @@ export const degree = defineLesson({
           }
         : {}),
     };
+    return lazy(model, { perAxis });
   },
 });

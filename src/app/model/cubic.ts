@@ -107,6 +107,7 @@ export function systemModel(
   kind: CubicKind,
   geometry: readonly (readonly number[])[],
   tension: RationalLike = '1/2',
+  geometryLabels?: string[],
 ): SystemModel {
   const system = familySystem(kind, tension);
   const dim = geometry[0]?.length ?? 1;
@@ -125,7 +126,8 @@ export function systemModel(
   });
   // Exact coefficients cost a drag frame a few hundred microseconds: solved on first read, so
   // a page without the maths views (a curve-only embed) never pays for them.
-  return lazy({ ...invariantSystem(kind, tension) }, { axes: solveAxes });
+  const invariant = invariantSystem(kind, tension);
+  return lazy({ ...invariant, geometryLabels: geometryLabels ?? invariant.geometryLabels }, { axes: solveAxes });
 }
 
 /** Blending functions depend on the family alone: built once per family, tension and labels. */
