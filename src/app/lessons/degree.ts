@@ -16,7 +16,7 @@ import {
 import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { plotReadings } from '../model/readings';
-import { lazy } from '../model/lazy';
+import { lazy, once } from '../model/lazy';
 import { curveSamples, fitBounds } from '../model/scene';
 import { windowedSegments } from '../model/spline';
 import type { CurveScene, CurveShape, Handle, PerAxisModel } from '../model/types';
@@ -68,6 +68,26 @@ const CATMULL_ROM_LEBESGUE = (() => {
   const blending = [0, 1, 2, 3].map((j) => m.map((row) => row[j]!));
   return Math.max(...uniformParams(0, 1, 101).map((t) => blending.reduce((sum, b) => sum + Math.abs(evalPoly(b, t)), 0)));
 })();
+
+/** What depends on the number of points alone, found once per count: a drag keeps the count. */
+interface CountParts {
+  nodes: number[];
+  weights: number[];
+  /** The Lebesgue constant of the nodes. */
+  lebesgue: number;
+  /** Where the polynomial is sampled. */
+  params: number[];
+}
+const byCount = new Map<number, CountParts>();
+function countParts(n: number): CountParts {
+  let parts = byCount.get(n);
+  if (!parts) {
+    const nodes = defaultNodes(n);
+    parts = { nodes, weights: barycentricWeights(nodes), lebesgue: lebesgueConstant(nodes), params: uniformParams(0, n - 1, (n - 1) * SAMPLES_PER_GAP + 1) };
+    byCount.set(n, parts);
+  }
+  return parts;
+}
 
 /** Euclidean distance of the farthest sample outside the bounding box of the points (0 when all are inside). */
 function farthestOutside(samples: readonly (readonly number[])[], points: readonly (readonly number[])[]): number {
@@ -138,14 +158,11 @@ export const degree = defineLesson({
     const n = points.length;
     const last = n - 1;
     const t = Math.min(Math.max(state.t, 0), last);
-    const nodes = defaultNodes(n);
-    const weights = barycentricWeights(nodes);
+    const { nodes, weights, lebesgue, params } = countParts(n);
     const values = axes(points);
     const at = (u: number) => values.map((v) => barycentricEval(nodes, v, weights, u));
-    const params = uniformParams(0, last, last * SAMPLES_PER_GAP + 1);
     const samples = params.map(at);
 
-    const lebesgue = lebesgueConstant(nodes);
     const label = `one polynomial of degree ${last}`;
     let polynomial: CurveShape;
     let drawnWith: string;
@@ -160,7 +177,7 @@ export const degree = defineLesson({
     }
 
     const pieces = windowedSegments('catmull-rom', points).map((s) => s.coefficients);
-    const pieceSamples = curveSamples(pieces, 17);
+    const pieceSamples = once(() => curveSamples(pieces, 17));
     const shapes: CurveShape[] = [polynomial];
     if (state.options.showPiecewise) shapes.push({ id: 'catmull-rom', segments: pieces, role: 'alt', label: `${pieces.length} Catmull-Rom cubic${pieces.length === 1 ? '' : 's'}` });
 
@@ -177,8 +194,6 @@ export const degree = defineLesson({
       t,
       readings: plotReadings([0, last], at),
     });
-    const polynomialOutside = farthestOutside(samples, points);
-    const piecesOutside = farthestOutside(pieceSamples, points);
     const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
       {
         shapes,
@@ -194,35 +209,31 @@ export const degree = defineLesson({
           `Lebesgue constant Λ ≈ ${rounded(lebesgue)}`,
         ],
       },
-      { bounds: () => fitBounds([...points, ...pieceSamples, ...reined()]) },
+      { bounds: () => fitBounds([...points, ...pieceSamples(), ...reined()]) },
     );
-    const model = {
-      scene,
-      table: {
-        head: ['', 'one polynomial', 'Catmull-Rom cubics'],
-        rows: [
-          ['degree', String(last), '3'],
-          ['pieces', '1', String(pieces.length)],
-          ['multiply-adds per sample and axis', String(last), '3'],
-          ['Lebesgue constant Λ', rounded(lebesgue), rounded(CATMULL_ROM_LEBESGUE)],
-          ['overshoot past the points’ box', rounded(polynomialOutside), rounded(piecesOutside)],
-          ['moving one point changes', 'the whole curve', `at most ${Math.min(4, pieces.length)} piece${pieces.length === 1 ? '' : 's'}`],
-        ],
-      },
-      notes: [
-        `Each extra point raises the degree by one, so every sample costs one more multiply-add per coordinate, and for equally spaced t the Lebesgue constant Λ roughly doubles. ` +
-          `The Catmull-Rom pieces stay cubic: 3 multiply-adds, and a nudge grows by at most ${rounded(CATMULL_ROM_LEBESGUE)}, however many points there are.`,
-        'The one polynomial answers to every point at once, so dragging any point moves all of it; a Catmull-Rom piece listens only to the four points around it.',
-        ...twistNotes(points),
+    const table = () => ({
+      head: ['', 'one polynomial', 'Catmull-Rom cubics'],
+      rows: [
+        ['degree', String(last), '3'],
+        ['pieces', '1', String(pieces.length)],
+        ['multiply-adds per sample and axis', String(last), '3'],
+        ['Lebesgue constant Λ', rounded(lebesgue), rounded(CATMULL_ROM_LEBESGUE)],
+        ['overshoot past the points’ box', rounded(farthestOutside(samples, points)), rounded(farthestOutside(pieceSamples(), points))],
+        ['moving one point changes', 'the whole curve', `at most ${Math.min(4, pieces.length)} piece${pieces.length === 1 ? '' : 's'}`],
       ],
-      ...(lebesgue > ILL_CONDITIONED
-        ? {
-            warning:
-              `Ill-conditioned: Λ ≈ ${rounded(lebesgue)} for ${n} equally spaced nodes. Nudging the points by ${NUDGE} (one arrow-key step) can move the polynomial by up to ` +
-              `${rounded(lebesgue * NUDGE)} between the nodes; the Catmull-Rom pieces move by at most ${rounded(CATMULL_ROM_LEBESGUE * NUDGE)}.`,
-          }
-        : {}),
-    };
-    return lazy(model, { perAxis });
+    });
+    const notes = () => [
+      `Each extra point raises the degree by one, so every sample costs one more multiply-add per coordinate, and for equally spaced t the Lebesgue constant Λ roughly doubles. ` +
+        `The Catmull-Rom pieces stay cubic: 3 multiply-adds, and a nudge grows by at most ${rounded(CATMULL_ROM_LEBESGUE)}, however many points there are.`,
+      'The one polynomial answers to every point at once, so dragging any point moves all of it; a Catmull-Rom piece listens only to the four points around it.',
+      ...twistNotes(points),
+    ];
+    const warning =
+      lebesgue > ILL_CONDITIONED
+        ? `Ill-conditioned: Λ ≈ ${rounded(lebesgue)} for ${n} equally spaced nodes. Nudging the points by ${NUDGE} (one arrow-key step) can move the polynomial by up to ` +
+          `${rounded(lebesgue * NUDGE)} between the nodes; the Catmull-Rom pieces move by at most ${rounded(CATMULL_ROM_LEBESGUE * NUDGE)}.`
+        : null;
+    // The notes and their table sit below the first screen: a drag computes them only once they are read.
+    return lazy({ scene, ...(warning ? { warning } : {}) }, { perAxis, table, notes });
   },
 });
