@@ -138,7 +138,10 @@ export function flattenFunction(
 /** Uniform parameters t0 … t1 for `count` samples. */
 export function uniformParams(t0: number, t1: number, count: number): number[] {
   checkCount(count);
-  return Array.from({ length: count }, (_, i) => t0 + ((t1 - t0) * i) / (count - 1));
+  // A loop, not Array.from with a map function: that is ten times slower, and drags sample every frame.
+  const params = new Array<number>(count);
+  for (let i = 0; i < count; i++) params[i] = t0 + ((t1 - t0) * i) / (count - 1);
+  return params;
 }
 
 /**
