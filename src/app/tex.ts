@@ -19,7 +19,8 @@ import { afterNextFrame, inNextTask } from './tasks';
  *   Its row keeps its height, which differs from a fresh typeset's by at most 0.005 em;
  * - a binary + or − between terms that flips gets the other character: KaTeX sets both with the
  *   same width and spacing.
- * Anything else (a term appears or goes) is typeset afresh.
+ * Anything else (a term appears or goes) is typeset afresh; during a drag, a shape the formula
+ * had before comes back as its own nodes, patched (see `kept`).
  *
  * The MathML that screen readers use is built apart from what is seen: a fresh typeset makes
  * only KaTeX's HTML, and the formula carries aria-busy until its MathML is in. Both MathML that
@@ -189,7 +190,9 @@ function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
 }
 
 function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
-  if (!typeset.has(el)) watchSight(el);
+  const last = typeset.get(el);
+  if (!last) watchSight(el);
+  else if (isPointerDown()) keep(el, last);
   el.dataset.tex = tex;
   const { shape, values, signs, marked } = valuesOf(tex);
   katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'html' });
@@ -233,14 +236,35 @@ function entryEms(value: Value): number {
   return sign + (value.form === 'whole' ? emsOf(value.digits[0]!) : 0.24 + 0.7 * Math.max(...value.digits.map(emsOf)));
 }
 
-/** Patches `last` to show `values`; false (nothing changed) if some value cannot be patched. */
-function patch(last: Typeset, values: Value[]): boolean {
-  const slots = last.slots!;
-  const changes = values.map((value, n) => ({ value, old: last.values[n]!, slot: slots[n]! })).filter(({ value, old }) => value.tex !== old.tex);
-  const digitsOnly = ({ value, old, slot }: (typeof changes)[number]) => value.form === old.form && value.negative === old.negative && slot.digits !== null;
-  const alone = ({ value, old }: (typeof changes)[number]) => old.entry && value.form !== 'frac' && old.form !== 'frac';
-  if (!changes.every((c) => digitsOnly(c) || alone(c))) return false;
-  for (const change of changes) {
+type Change = { value: Value; old: Value; slot: Slot };
+const changesTo = (last: Typeset, values: Value[]): Change[] =>
+  values.map((value, n) => ({ value, old: last.values[n]!, slot: last.slots![n]! })).filter(({ value, old }) => value.tex !== old.tex);
+const digitsOnly = ({ value, old, slot }: Change) => value.form === old.form && value.negative === old.negative && slot.digits !== null;
+const alone = ({ value, old }: Change) => old.entry && value.form !== 'frac' && old.form !== 'frac';
+
+/** Whether `last`, of the same shape, can be patched to show `next`: every value and sign that changes can be. */
+function canPatch(last: Typeset, next: ReturnType<typeof valuesOf>): boolean {
+  const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
+  return !(signsChange && !last.signSlots) && changesTo(last, next.values).every((c) => digitsOnly(c) || alone(c));
+}
+
+/** Patches `el`, showing `last`, to show `tex` (its values and signs `next`; canPatch said it can be). */
+function patchTo(el: HTMLElement, last: Typeset, tex: string, next: ReturnType<typeof valuesOf>): void {
+  patch(last, next.values);
+  next.signs.forEach((sign, i) => {
+    if (sign !== last.signs[i]) setNumber(last.signSlots![i]!, SIGN_OUTPUT[sign]!);
+  });
+  last.tex = tex;
+  last.values = next.values;
+  last.signs = next.signs;
+  el.dataset.tex = tex;
+  staleMathML.add(el);
+  scheduleSettle();
+}
+
+/** Patches `last` to show `values` (canPatch said it can be). */
+function patch(last: Typeset, values: Value[]): void {
+  for (const change of changesTo(last, values)) {
     const { value, slot } = change;
     if (digitsOnly(change)) {
       value.digits.forEach((d, k) => setNumber(slot.digits![k]!, d));
@@ -249,7 +273,6 @@ function patch(last: Typeset, values: Value[]): boolean {
       slot.digits = digitSpans(setEntry(slot.wrapper, entryNodes(value), entryEms(value)), value);
     }
   }
-  return true;
 }
 
 /** Builds the MathML of formulas patched or typeset afresh (screen readers read it, and no one sees it), SLICE_MS of them per task. */
@@ -425,6 +448,43 @@ function belowFirstScreen(belowIn: Set<Element>, panel: Element, el: HTMLElement
   return true;
 }
 
+/**
+ * During a drag, what a formula showed before it changed shape, by shape. A drag goes back and
+ * forth, so a shape comes back (y = t² and y = 2t² as P crosses a whole y): its nodes, faces
+ * and all, are swapped back in and patched, a tenth of the cost of typesetting them afresh.
+ * Dropped when the pointer lifts, with the faces.
+ */
+const kept = new Map<HTMLElement, Map<string, { nodes: ChildNode[]; last: Typeset }>>();
+const KEPT_PER_FORMULA = 8;
+onPointerLift(() => kept.clear());
+const shapeKey = (display: boolean, shape: string) => `${display}:${shape}`;
+
+function keep(el: HTMLElement, last: Typeset): void {
+  const shapes = kept.get(el) ?? new Map<string, { nodes: ChildNode[]; last: Typeset }>();
+  if (shapes.size >= KEPT_PER_FORMULA) shapes.clear();
+  shapes.set(shapeKey(last.display, last.shape), { nodes: [...el.childNodes], last });
+  kept.set(el, shapes);
+}
+
+/** Swaps in what `el` showed when it last had the shape of `next` and patches it to `tex`; false if it never had that shape. */
+function swapKept(el: HTMLElement, tex: string, display: boolean, next: ReturnType<typeof valuesOf>): boolean {
+  const shapes = kept.get(el);
+  const back = shapes?.get(shapeKey(display, next.shape));
+  const last = typeset.get(el);
+  if (!back || !last || !back.last.slots || !canPatch(back.last, next)) return false;
+  keep(el, last);
+  el.replaceChildren(...back.nodes);
+  typeset.set(el, back.last);
+  patchTo(el, back.last, tex, next);
+  // What it shows was typeset during this drag, with no MathML yet, or before it, with MathML the patch leaves stale.
+  if (el.querySelector('.katex-mathml')) withoutMathML.delete(el);
+  else {
+    withoutMathML.add(el);
+    el.setAttribute('aria-busy', 'true');
+  }
+  return true;
+}
+
 /** The formula shows its TeX (or is about to, in this call): neither it nor a panel waiting only for it is busy. */
 function markCurrent(el: HTMLElement): void {
   if (!withoutMathML.has(el)) el.removeAttribute('aria-busy');
@@ -458,21 +518,13 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
     }
     return;
   }
-  if (last?.slots && last.display === display) {
-    const next = valuesOf(tex);
-    const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
-    if (next.shape === last.shape && !(signsChange && !last.signSlots) && patch(last, next.values)) {
-      if (signsChange) next.signs.forEach((sign, i) => setNumber(last.signSlots![i]!, SIGN_OUTPUT[sign]!));
-      last.tex = tex;
-      last.values = next.values;
-      last.signs = next.signs;
-      el.dataset.tex = tex;
-      staleMathML.add(el);
-      scheduleSettle();
-      return;
-    }
+  const next = last?.slots ? valuesOf(tex) : null;
+  if (next && last!.display === display && next.shape === last!.shape && canPatch(last!, next)) {
+    patchTo(el, last!, tex, next);
+    return;
   }
   if (isPointerDown()) {
+    if (next && swapKept(el, tex, display, next)) return;
     onNextFrame();
     if (freshThisFrame >= FRESH_PER_FRAME) {
       postponed.set(el, { tex, display });

@@ -125,6 +125,44 @@ test.describe('patched formulas', () => {
     expect(lifted).toEqual(await shown());
   });
 
+  test('during a drag a shape that comes back brings back its own nodes, patched, reading as a fresh typeset', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'representations');
+    await expect(page.locator('[data-view] .tex[aria-busy]')).toHaveCount(0);
+    // P = (2, 1): 4y − x² = 0, with no coefficient written before x². Any other y writes one.
+    const implicit = page.locator('[data-view="equations"] .tex').nth(1);
+    await expect(implicit).toHaveAttribute('data-tex', /4y - x\^\{2\} = 0/);
+    await implicit.locator('.katex-html').evaluate((node) => ((node as HTMLElement & { kept?: boolean }).kept = true));
+    const start = (await tableText(page))[0];
+    const [x, y] = await pressHandle(page, 'P');
+    for (const dy of [-6, -12, -18, -12, -6]) {
+      await page.mouse.move(x, y + dy);
+      await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    }
+    await expect(implicit).not.toHaveAttribute('data-tex', /4y - x\^\{2\} = 0/);
+    await page.mouse.move(x + 1, y);
+    await page.mouse.move(x, y);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    expect((await tableText(page))[0]).toEqual(start);
+    await expect(implicit).toHaveAttribute('data-tex', /4y - x\^\{2\} = 0/);
+    // The nodes it showed before the drag, not a fresh typeset's.
+    expect(await implicit.evaluate((block) => (block.querySelector('.katex-html') as HTMLElement & { kept?: boolean }).kept === true)).toBe(true);
+    // Away from P = (2, 1) again and lifted there: the output is a fresh typeset's, face for face.
+    await page.mouse.move(x + 9, y - 9);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    // A formula typeset afresh during the drag has no MathML yet, so it is busy and not compared here; the reload compares all.
+    await expectSameTextOnLift(page, 1);
+    const shown = () => page.locator('[data-view="equations"] .tex').evaluateAll((blocks) => blocks.map((b) => [(b as HTMLElement).dataset.tex, b.querySelector('.katex-html')?.textContent]));
+    const lifted = await shown();
+    const final = (await tableText(page))[0];
+    const stored = () => page.evaluate(() => (JSON.parse(localStorage.getItem('spline-lab:v1:lesson:representations') ?? '{}') as { points?: number[][] }).points?.[0] ?? null);
+    await expect.poll(stored).toEqual(final!.map(exactNumber));
+    await page.reload();
+    await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
+    expect(lifted).toEqual(await shown());
+  });
+
   test('during a drag a formula out of sight waits, busy, and catches up in sight or on the lift', async ({ page, errors }) => {
     void errors;
     await page.setViewportSize({ width: 1280, height: 800 });
