@@ -40,6 +40,9 @@ interface Value {
   entry: boolean;
 }
 
+/** A formula's TeX read as its shape and the values and signs in it (valuesOf). */
+type Parsed = ReturnType<typeof valuesOf>;
+
 interface Slot {
   wrapper: HTMLElement;
   /** The span of each of the value's numbers, or null if they could not be told apart. */
@@ -243,13 +246,13 @@ const digitsOnly = ({ value, old, slot }: Change) => value.form === old.form && 
 const alone = ({ value, old }: Change) => old.entry && value.form !== 'frac' && old.form !== 'frac';
 
 /** Whether `last`, of the same shape, can be patched to show `next`: every value and sign that changes can be. */
-function canPatch(last: Typeset, next: ReturnType<typeof valuesOf>): boolean {
+function canPatch(last: Typeset, next: Parsed): boolean {
   const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
   return !(signsChange && !last.signSlots) && changesTo(last, next.values).every((c) => digitsOnly(c) || alone(c));
 }
 
 /** Patches `el`, showing `last`, to show `tex` (its values and signs `next`; canPatch said it can be). */
-function patchTo(el: HTMLElement, last: Typeset, tex: string, next: ReturnType<typeof valuesOf>): void {
+function patchTo(el: HTMLElement, last: Typeset, tex: string, next: Parsed): void {
   patch(last, next.values);
   next.signs.forEach((sign, i) => {
     if (sign !== last.signs[i]) setNumber(last.signSlots![i]!, SIGN_OUTPUT[sign]!);
@@ -451,7 +454,7 @@ function belowFirstScreen(belowIn: Set<Element>, panel: Element, el: HTMLElement
 /**
  * During a drag, what a formula showed before it changed shape, by shape. A drag goes back and
  * forth, so a shape comes back (y = t² and y = 2t² as P crosses a whole y): its nodes, faces
- * and all, are swapped back in and patched, a tenth of the cost of typesetting them afresh.
+ * and all, are swapped back in and patched rather than typeset afresh.
  * Dropped when the pointer lifts, with the faces.
  */
 const kept = new Map<HTMLElement, Map<string, { nodes: ChildNode[]; last: Typeset }>>();
@@ -467,7 +470,7 @@ function keep(el: HTMLElement, last: Typeset): void {
 }
 
 /** Swaps in what `el` showed when it last had the shape of `next` and patches it to `tex`; false if it never had that shape. */
-function swapKept(el: HTMLElement, tex: string, display: boolean, next: ReturnType<typeof valuesOf>): boolean {
+function swapKept(el: HTMLElement, tex: string, display: boolean, next: Parsed): boolean {
   const shapes = kept.get(el);
   const back = shapes?.get(shapeKey(display, next.shape));
   const last = typeset.get(el);
@@ -477,8 +480,10 @@ function swapKept(el: HTMLElement, tex: string, display: boolean, next: ReturnTy
   typeset.set(el, back.last);
   patchTo(el, back.last, tex, next);
   // What it shows was typeset during this drag, with no MathML yet, or before it, with MathML the patch leaves stale.
-  if (el.querySelector('.katex-mathml')) withoutMathML.delete(el);
-  else {
+  if (el.querySelector('.katex-mathml')) {
+    withoutMathML.delete(el);
+    markCurrent(el);
+  } else {
     withoutMathML.add(el);
     el.setAttribute('aria-busy', 'true');
   }
@@ -518,8 +523,9 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
     }
     return;
   }
-  const next = last?.slots ? valuesOf(tex) : null;
-  if (next && last!.display === display && next.shape === last!.shape && canPatch(last!, next)) {
+  // Read for a patch, and during a drag for a shape kept from before, too.
+  const next = last && (last.slots || isPointerDown()) ? valuesOf(tex) : null;
+  if (next && last!.slots && last!.display === display && next.shape === last!.shape && canPatch(last!, next)) {
     patchTo(el, last!, tex, next);
     return;
   }

@@ -19,7 +19,7 @@ import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { markerAt, segmentCoefficients, systemModel } from '../model/cubic';
 import { plotReadings } from '../model/readings';
 import { lazy, once } from '../model/lazy';
-import { fitBounds } from '../model/scene';
+import { withWindowAround } from '../model/scene';
 import type { Badge, BlendingModel, CurveShape, Handle, Overlay } from '../model/types';
 
 const MAX_POINTS = 12;
@@ -128,7 +128,7 @@ export const bezier = defineLesson({
     const point = levels[levels.length - 1]![0]!;
     const marker = segment ? markerAt(segment, state.t) : { point, tangent: bernsteinTangent(pts, state.t) };
 
-    const scene = lazy(
+    const scene = withWindowAround(
       {
         shapes,
         handles,
@@ -136,7 +136,7 @@ export const bezier = defineLesson({
         marker: { ...marker, label: 'B(t)' },
         readouts: [`degree ${n} (${n + 1} control points)`, ...(state.options.showConstruction ? [`de Casteljau: ${levels.length - 1} rounds of interpolation at t = ${formatNumber(state.t)}`] : [])],
       },
-      { bounds: () => fitBounds([...pts, ...samples(), ...mappedPoints]) },
+      () => [...pts, ...samples(), ...mappedPoints],
     );
     return lazy(
       {

@@ -20,9 +20,9 @@ import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { blendingModel, markerAt, segmentCoefficients, systemModel } from '../model/cubic';
 import { lazy } from '../model/lazy';
-import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
+import { curveSamples, fitBounds, perAxisModel, withWindowAround } from '../model/scene';
 import { locate } from '../model/spline';
-import type { Badge, BlendingModel, CurveScene, CurveShape, Handle, LessonModel, PerAxisModel } from '../model/types';
+import type { Badge, BlendingModel, CurveShape, Handle, LessonModel, PerAxisModel } from '../model/types';
 
 const POINT_COUNT = 7;
 const SEGMENT_COUNT = POINT_COUNT - 3;
@@ -135,7 +135,7 @@ function deriveUniform(state: LessonState): LessonModel {
     };
   });
   const selected = segments[first]!;
-  const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
+  const scene = withWindowAround(
     {
       shapes,
       handles: handlesFor(state, (p) => (p >= first && p < first + 4 ? p - first : NEUTRAL)),
@@ -150,7 +150,7 @@ function deriveUniform(state: LessonState): LessonModel {
         `Segment ${i} reads ${geometry.map((_, j) => pointLabel(first + j)).join(', ')}; it starts at ${formatPoint(pointAt(selected, 0))}, not at ${pointLabel(i)} ${formatPoint(pts[i]!)}`,
       ],
     },
-    { bounds: () => fitBounds([...pts, ...curveSamples(segments)]) },
+    () => [...pts, ...curveSamples(segments)],
   );
   const model = {
     scene,

@@ -3,7 +3,7 @@ import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { blendingModel, markerAt, systemModel } from '../model/cubic';
 import { lazy } from '../model/lazy';
-import { curveSamples, fitBounds } from '../model/scene';
+import { curveSamples, withWindowAround } from '../model/scene';
 import { locate, windowedSegments } from '../model/spline';
 import type { Badge, Handle, Overlay } from '../model/types';
 
@@ -90,19 +90,19 @@ export const catmullRom = defineLesson({
           detail: `C${join.C < 0 ? '—' : join.C}, G${join.G < 0 ? '—' : join.G}${join.C >= 1 ? '' : `: tangents differ by ${join.differences[1]!.map((d) => formatNumber(d)).join(', ')}`}`,
         };
       });
-    const scene = lazy(
+    const scene = withWindowAround(
       {
         shapes: [
-          { id: 'spline', segments: segments.map((s) => s.coefficients), role: 'main' as const },
-          { id: 'selected', segments: [segment.coefficients], role: 'highlight' as const },
+          { id: 'spline', segments: segments.map((s) => s.coefficients), role: 'main' },
+          { id: 'selected', segments: [segment.coefficients], role: 'highlight' },
         ],
         handles,
         overlays,
         marker: { ...marker, label: 'P(t)' },
-        tRange: [0, segments.length] as [number, number],
+        tRange: [0, segments.length],
         readouts: [`Segment ${chosen}: p${chosen} → p${chosen + 1}, geometry [p${segment.window.join(', p')}]`, `τ = ${formatNumber(tension)}`],
       },
-      { bounds: () => fitBounds([...state.points, ...curveSamples(segments.map((s) => s.coefficients))]) },
+      () => [...state.points, ...curveSamples(segments.map((s) => s.coefficients))],
     );
     return lazy(
       {

@@ -1,10 +1,9 @@
 import { continuityAtJoin, derivativeFloat, evalPoly, rescalePoly, type JoinContinuity } from '../../core';
 import { defineLesson, withPoint } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
-import { lazy } from '../model/lazy';
-import { curveSamples, fitBounds } from '../model/scene';
+import { curveSamples, withWindowAround } from '../model/scene';
 import { windowedSegments } from '../model/spline';
-import type { Badge, CurveScene, CurveShape, Handle } from '../model/types';
+import type { Badge, CurveShape, Handle } from '../model/types';
 import { polynomialThrough } from './degree';
 
 type Points = readonly (readonly number[])[];
@@ -207,7 +206,7 @@ export const compare = defineLesson({
     const handles: Handle[] = points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: 4, kind: 'point', row: i }));
     const movedSummary = measured.map((m) => `${m.family.name} ${dependents(m).length} of ${m.pieces.length}`).join(', ');
 
-    const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
+    const scene = withWindowAround(
       {
         shapes: [...highlights, ...curves],
         handles,
@@ -220,7 +219,7 @@ export const compare = defineLesson({
           'Dashed grey: the control polygon P0 → P6',
         ],
       },
-      { bounds: () => fitBounds([...points, ...measured.flatMap((m) => curveSamples(m.pieces.map((p) => p.coefficients), 17))]) },
+      () => [...points, ...measured.flatMap((m) => curveSamples(m.pieces.map((p) => p.coefficients), 17))],
     );
     return {
       scene,

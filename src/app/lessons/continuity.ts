@@ -2,7 +2,7 @@ import { continuityAtJoin, curvatureAt, derivativeAt, matVec, norm, pointAt, sol
 import { formatNumber } from '../format';
 import { defineLesson, type LessonState } from '../lesson';
 import { exactValue, markerAt, segmentCoefficients, systemModel } from '../model/cubic';
-import { curveSamples, fitBounds } from '../model/scene';
+import { curveSamples, withWindowAround } from '../model/scene';
 import type { Badge, Overlay, SystemModel } from '../model/types';
 import { hermiteHandles, moveHermiteHandle } from './hermite';
 
@@ -132,7 +132,7 @@ export const continuity = defineLesson({
     });
     const marker = markerAt(state.t <= 1 ? a : b, state.t <= 1 ? state.t : state.t - 1);
     return {
-      scene: {
+      scene: withWindowAround({
         shapes: [
           { id: 'a', segments: [a], role: 'main' },
           { id: 'b', segments: [b], role: 'alt' },
@@ -140,10 +140,9 @@ export const continuity = defineLesson({
         handles,
         overlays,
         marker: { ...marker, label: state.t <= 1 ? 'a(t)' : 'b(t − 1)' },
-        bounds: fitBounds([...handles.map((h) => h.position), ...curveSamples([a, b])]),
         tRange: [0, 2],
         readouts: [`Highest: C${join.C < 0 ? ' none' : join.C}, G${join.G < 0 ? ' none' : join.G}`, ...(join.alpha !== undefined ? [`α = ${formatNumber(join.alpha)}`] : [])],
-      },
+      }, () => [...handles.map((h) => h.position), ...curveSamples([a, b])]),
       badges,
       notes: [
         'Cᵏ implies Gᵏ (take α = 1), but not the other way round.',

@@ -17,9 +17,9 @@ import { AXIS_NAMES, formatNumber, formatPoint } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { plotReadings } from '../model/readings';
 import { lazy, once } from '../model/lazy';
-import { curveSamples, fitBounds } from '../model/scene';
+import { curveSamples, withWindowAround } from '../model/scene';
 import { windowedSegments } from '../model/spline';
-import type { CurveScene, CurveShape, Handle, PerAxisModel } from '../model/types';
+import type { CurveShape, Handle, PerAxisModel } from '../model/types';
 
 const MIN_POINTS = 2;
 const MAX_POINTS = 25;
@@ -194,7 +194,7 @@ export const degree = defineLesson({
       t,
       readings: plotReadings([0, last], at),
     });
-    const scene = lazy<Omit<CurveScene, 'bounds'>, Pick<CurveScene, 'bounds'>>(
+    const scene = withWindowAround(
       {
         shapes,
         handles,
@@ -209,7 +209,7 @@ export const degree = defineLesson({
           `Lebesgue constant Λ ≈ ${rounded(lebesgue)}`,
         ],
       },
-      { bounds: () => fitBounds([...points, ...pieceSamples(), ...reined()]) },
+      () => [...points, ...pieceSamples(), ...reined()],
     );
     const table = () => ({
       head: ['', 'one polynomial', 'Catmull-Rom cubics'],

@@ -2,7 +2,7 @@ import { evalPoly, flattenFunction, maxDeviation, uniformParams } from '../../co
 import { formatNumber } from '../format';
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
-import { curveSamples, fitBounds } from '../model/scene';
+import { curveSamples, withWindowAround } from '../model/scene';
 import type { Handle } from '../model/types';
 
 const LABELS = ['p₀', 'p₁', 'p₂', 'p₃'];
@@ -137,20 +137,19 @@ export const drawing = defineLesson({
     );
 
     return {
-      scene: {
+      scene: withWindowAround({
         shapes: [
           { id: 'curve', segments: [segment], role: 'main', label: 'the curve' },
           { id: 'samples', polyline: shown.points, role: 'samples', dots: true, label: 'the polyline through the samples' },
         ],
         handles,
         overlays: [{ kind: 'control', points: state.points }],
-        bounds: fitBounds([...state.points, ...curveSamples([segment])]),
         readouts: [
           adaptive ? `Adaptive sampling, tolerance ${significant(tolerance)}` : 'Uniform sampling in t',
           `${count} samples, ${count - 1} segments`,
           `max deviation ${significant(shown.deviation)} units`,
         ],
-      },
+      }, () => [...state.points, ...curveSamples([segment])]),
       notes,
     };
   },

@@ -1,7 +1,7 @@
 import { defineLesson, withPoint, type LessonState } from '../lesson';
 import { blendingModel, markerAt, segmentCoefficients, systemModel } from '../model/cubic';
 import { lazy } from '../model/lazy';
-import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
+import { curveSamples, perAxisModel, withWindowAround } from '../model/scene';
 import type { Handle } from '../model/types';
 
 const sub = (a: readonly number[], b: readonly number[]) => a.map((x, k) => x - b[k]!);
@@ -59,9 +59,9 @@ export const hermite = defineLesson({
     const segment = segmentCoefficients('hermite', state.points);
     const handles = hermiteHandles(state.points);
     const marker = markerAt(segment, state.t);
-    const scene = lazy(
-      { shapes: [{ id: 'curve', segments: [segment], role: 'main' as const }], handles, overlays: [], marker: { ...marker, label: 'P(t)' } },
-      { bounds: () => fitBounds([...handles.map((h) => h.position), ...curveSamples([segment])]) },
+    const scene = withWindowAround(
+      { shapes: [{ id: 'curve', segments: [segment], role: 'main' }], handles, overlays: [], marker: { ...marker, label: 'P(t)' } },
+      () => [...handles.map((h) => h.position), ...curveSamples([segment])],
     );
     return lazy(
       { scene, system: systemModel('hermite', state.points) },

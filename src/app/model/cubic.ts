@@ -103,6 +103,7 @@ function invariantSystem(kind: CubicKind, tension: RationalLike): Omit<SystemMod
   return parts;
 }
 
+/** One segment's constraint system, solved exactly on first read; `geometryLabels` names its geometry entries where a lesson numbers them (B-spline's p_{i}). */
 export function systemModel(
   kind: CubicKind,
   geometry: readonly (readonly number[])[],

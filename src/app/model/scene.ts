@@ -3,9 +3,10 @@
  */
 import { interleavedToPoints, pointAt, sampleCubic } from '../../core';
 import { AXIS_NAMES } from '../format';
+import { lazy } from './lazy';
 import { plotReadings } from './readings';
 import { locate } from './spline';
-import type { PerAxisModel } from './types';
+import type { CurveScene, PerAxisModel } from './types';
 
 /**
  * A window around the points, padded and rounded outward to a coarse grid so that small
@@ -23,6 +24,14 @@ export function fitBounds(points: readonly (readonly number[])[], projection: [n
   const up = (v: number) => Math.ceil(v / grain) * grain;
   [x0, x1, y0, y1] = [down(x0 - pad), up(x1 + pad), down(y0 - pad), up(y1 + pad)];
   return [x0, x1, y0, y1];
+}
+
+/**
+ * A scene whose window (fitBounds around what `around` gives) is found only when read: the plot
+ * keeps its window while a point is dragged, so a drag frame does not sample the curve for it.
+ */
+export function withWindowAround(scene: Omit<CurveScene, 'bounds'>, around: () => readonly (readonly number[])[]): CurveScene {
+  return lazy(scene, { bounds: () => fitBounds(around()) });
 }
 
 /** Samples of a segment list, to include the curve itself in the window. */
