@@ -211,39 +211,53 @@ async function measureLoad(page) {
   return { context, tab, info, requests, bytes, files, errors };
 }
 
-/** Page work of `moves` awaited pointer moves along the path, from CDP's cumulative metrics. */
-async function measureDrag(tab, cdp, path) {
+/**
+ * Page work of `moves` awaited pointer moves along the path, from CDP's cumulative metrics; with
+ * `logFrames`, the frame intervals too, from a requestAnimationFrame logger. The logger's own
+ * script (about 0.08 ms per move on the svg floor page) is the bench's, not the page's: rounds
+ * that measure work run without it.
+ */
+async function measureDrag(tab, cdp, path, logFrames = false) {
   const metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
-  await tab.evaluate(() => {
-    window.__frames = [];
-    const log = (now) => {
-      window.__frames.push(now);
+  if (logFrames) {
+    await tab.evaluate(() => {
+      window.__frames = [];
+      const log = (now) => {
+        window.__frames.push(now);
+        window.__rafLogger = requestAnimationFrame(log);
+      };
       window.__rafLogger = requestAnimationFrame(log);
-    };
-    window.__rafLogger = requestAnimationFrame(log);
-  });
+    });
+  }
   const before = await metrics();
   for (const [x, y] of path) await tab.mouse.move(x, y);
   // Let the frame that renders the last move happen before reading the counters.
   await tab.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   const after = await metrics();
-  const frames = await tab.evaluate(() => {
-    cancelAnimationFrame(window.__rafLogger);
-    return window.__frames;
-  });
   const d = (name) => ((after[name] - before[name]) * 1000) / path.length;
-  const intervals = frames.slice(1).map((t, i) => t - frames[i]);
-  return {
+  const work = {
     script: d('ScriptDuration'),
     style: d('RecalcStyleDuration'),
     layout: d('LayoutDuration'),
     task: d('TaskDuration'),
     cpu: d('ThreadTime'),
     work: d('ScriptDuration') + d('RecalcStyleDuration') + d('LayoutDuration'),
-    frames: frames.length,
-    dropped: intervals.filter((x) => x > DROPPED_FRAME_MS).length,
-    worstFrameMs: Math.max(0, ...intervals),
   };
+  if (!logFrames) return work;
+  const frames = await tab.evaluate(() => {
+    cancelAnimationFrame(window.__rafLogger);
+    return window.__frames;
+  });
+  const intervals = frames.slice(1).map((t, i) => t - frames[i]);
+  return { ...work, frames: frames.length, dropped: intervals.filter((x) => x > DROPPED_FRAME_MS).length, worstFrameMs: Math.max(0, ...intervals) };
+}
+
+/** `rounds` drags along the path for the page's work, then one more for its frames (see measureDrag). */
+async function measureRounds(tab, cdp, path) {
+  const runs = [];
+  for (let r = 0; r < rounds; r++) runs.push(await measureDrag(tab, cdp, path));
+  const framed = await measureDrag(tab, cdp, path, true);
+  return { runs, framed };
 }
 
 async function measureBlank() {
@@ -253,14 +267,13 @@ async function measureBlank() {
   await cdp.send('Performance.enable');
   await tab.mouse.move(600, 400);
   await tab.mouse.down();
-  const runs = [];
-  for (let r = 0; r < rounds; r++) runs.push(await measureDrag(tab, cdp, dragPath(600, 400, MOVES)));
+  const measured = await measureRounds(tab, cdp, dragPath(600, 400, MOVES));
   await tab.mouse.up();
   await tab.close();
-  return runs;
+  return measured;
 }
 
-/** `rounds` measured drags of the curve view's first handle, after a warm-up drag. */
+/** Measured drags of the curve view's first handle (measureRounds), after a warm-up drag. */
 async function dragFirstHandle(tab) {
   const cdp = await tab.context().newCDPSession(tab);
   await cdp.send('Performance.enable');
@@ -273,19 +286,18 @@ async function dragFirstHandle(tab) {
   await tab.mouse.down();
   // A short warm-up drag, so the measured rounds see compiled code as a student's second move does.
   for (const [x, y] of dragPath(x0, y0, WARMUP_MOVES)) await tab.mouse.move(x, y);
-  const runs = [];
-  for (let r = 0; r < rounds; r++) runs.push(await measureDrag(tab, cdp, dragPath(x0, y0, MOVES)));
+  const measured = await measureRounds(tab, cdp, dragPath(x0, y0, MOVES));
   await tab.mouse.up();
-  return runs;
+  return measured;
 }
 
 /** The same drag on the hand-written SVG page: what the embed's DOM changes cost with no app around them. */
 async function measureFloor() {
   const tab = await browser.newPage({ viewport: LAPTOP });
   await tab.goto(`${base}svg-floor.html`);
-  const runs = await dragFirstHandle(tab);
+  const measured = await dragFirstHandle(tab);
   await tab.close();
-  return runs;
+  return measured;
 }
 
 async function measurePage(page) {
@@ -297,7 +309,7 @@ async function measurePage(page) {
   }
   const { context, tab, errors } = loads[loads.length - 1];
   const id = await tab.locator('[data-view="curve"] .handle').first().getAttribute('data-id');
-  const runs = await dragFirstHandle(tab);
+  const { runs, framed } = await dragFirstHandle(tab);
   const moved = await tab.evaluate(() => document.querySelector('[data-view="curve"] .handle')?.getAttribute('aria-valuetext'));
   await context.close();
   return {
@@ -311,9 +323,9 @@ async function measurePage(page) {
     layout: median(runs.map((r) => r.layout)),
     task: median(runs.map((r) => r.task)),
     cpu: median(runs.map((r) => r.cpu)),
-    dropped: Math.max(...runs.map((r) => r.dropped)),
-    worstFrameMs: Math.max(...runs.map((r) => r.worstFrameMs)),
-    frames: median(runs.map((r) => r.frames)),
+    dropped: framed.dropped,
+    worstFrameMs: framed.worstFrameMs,
+    frames: framed.frames,
     interactiveMs: median(loads.map((l) => l.info.ms)),
     paintedMs: median(loads.map((l) => l.info.paintedMs).filter(Number.isFinite)) ?? null,
     fontsMs: median(loads.map((l) => l.info.fontsMs)),
@@ -341,7 +353,7 @@ try {
     report.push(args.join(' '));
     print(...args);
   };
-  console.log(`Spline Lab UI bench — Chromium ${version}, ${MOVES} awaited pointer moves × ${rounds} rounds per page (median), ${LOADS} cold loads (median)`);
+  console.log(`Spline Lab UI bench — Chromium ${version}, ${MOVES} awaited pointer moves × ${rounds} rounds per page for the work (median) and 1 more for the frames, ${LOADS} cold loads (median)`);
   console.log(`${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} at the start\n`);
   const blank = await measureBlank();
   const floor = await measureFloor();
@@ -363,9 +375,9 @@ try {
   const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
   console.log(`\n${row(head)}`);
   /** A reference page's row: the medians of its drags, and no load figures. */
-  const referenceRow = (label, runs) => {
-    const m = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu', 'frames'].map((k) => [k, median(runs.map((b) => b[k]))]));
-    console.log(row([label, fmt(m.work), fmt(m.script), fmt(m.style), fmt(m.layout), fmt(m.task), fmt(m.cpu), fmt(atCpu(m)), m.frames, Math.max(...runs.map((b) => b.dropped)), fmt(Math.max(...runs.map((b) => b.worstFrameMs)), 1), '', '', '', '', '', '', '']));
+  const referenceRow = (label, { runs, framed }) => {
+    const m = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu'].map((k) => [k, median(runs.map((b) => b[k]))]));
+    console.log(row([label, fmt(m.work), fmt(m.script), fmt(m.style), fmt(m.layout), fmt(m.task), fmt(m.cpu), fmt(atCpu(m)), framed.frames, framed.dropped, fmt(framed.worstFrameMs, 1), '', '', '', '', '', '', '']));
     return m;
   };
   const empty = referenceRow('(empty page)', blank);
