@@ -1,5 +1,5 @@
 import { isPointerDown, onPointerLift } from './pointer';
-import { setText } from './views/registry';
+import { el, setText } from './views/registry';
 
 /**
  * Numbers that keep their room in a formula while a point is dragged.
@@ -18,8 +18,8 @@ import { setText } from './views/registry';
  * The room grows when a value needs more of it (the formula is laid out then) and does not
  * shrink until the pointer lifts, so nothing in the formula shifts sideways as the digits
  * change. When the pointer lifts every number shows its own digits again, as a fresh typeset
- * would. A block of plain text marked `.live-numbers` (the curve view's readout) keeps its
- * numbers the same way.
+ * would. A block of plain text marked `.live-numbers` (the curve view's readout, a badge) keeps
+ * its numbers the same way (liveText).
  */
 
 interface Face {
@@ -117,6 +117,38 @@ export function placeFaces(): void {
   const moves = [...faces].filter(([span, held]) => shifted.has(held.host) && span.isConnected).map(([span, { host, face }]) => [face, origin(host), span.getBoundingClientRect()] as const);
   shifted.clear();
   for (const [face, from, rect] of moves) place(face, from, rect);
+}
+
+/** A number in plain text: digits with a sign, a point and an exponent as formatNumber writes them. */
+const NUMBER = /-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/g;
+
+/**
+ * A writer of plain text into `into` (inside a `.live-numbers` block) that keeps its words and
+ * writes only its numbers, each by setNumber: while the words stay, a drag changes numbers on
+ * faces and the line around them is not laid out again. New words build the text anew.
+ */
+export function liveText(into: HTMLElement): (text: string) => void {
+  let words: string | null = null;
+  let numbers: HTMLElement[] = [];
+  /** What each number last showed: one that did not change is not written, and gets no face. */
+  let shown: string[] = [];
+  return (text) => {
+    const values = text.match(NUMBER) ?? [];
+    const between = text.split(NUMBER);
+    const key = between.join('\u0000');
+    if (key !== words) {
+      words = key;
+      dropFaces(into);
+      numbers = values.map(() => el('span'));
+      shown = [];
+      into.replaceChildren(...between.flatMap((w, i) => [...(w ? [w] : []), ...(numbers[i] ? [numbers[i]] : [])]));
+    }
+    values.forEach((value, i) => {
+      if (shown[i] === value) return;
+      shown[i] = value;
+      setNumber(numbers[i]!, value);
+    });
+  };
 }
 
 /** A matrix entry during a drag: its widest content so far keeps its room, a face shows the current one. */

@@ -121,9 +121,9 @@ function faceOffset(span: Element, face: Element): number {
   return Math.max(Math.abs(r.left + r.width / 2 - (f.left + f.width / 2)), Math.abs(r.top - f.top), Math.abs(r.height - f.height));
 }
 
-/** In the page: of the faces in a number's formula block, the one over its digits (the nearest). */
+/** In the page: of the faces in a number's formula block (or block of live text), the one over its digits (the nearest). */
 function faceOver(span: Element): Element | null {
-  const faces = [...(span.closest('[data-tex]')?.querySelectorAll(':scope > .live-face') ?? [])];
+  const faces = [...(span.closest('[data-tex], .live-numbers')?.querySelectorAll(':scope > .live-face') ?? [])];
   return faces.sort((a, b) => faceOffset(span, a) - faceOffset(span, b))[0] ?? null;
 }
 

@@ -138,15 +138,17 @@ test.describe('Bézier lesson', () => {
     const wordsBefore = await words();
     const [x, y] = await pressHandle(page, 'p1');
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
-    // x and y of B(0.4) changed and show on faces over their unseen digits; t did not, and has none.
+    // x and y of B(0.4) changed and show on faces over their unseen digits; t did not, and has
+    // none, nor has the 3 of "velocity ÷ 3".
     const faces = await readout.evaluate((node) =>
       [...node.querySelectorAll(':scope > span:not(.live-face)')].map((span) => {
         const face = [...node.querySelectorAll(':scope > .live-face')].sort((a, b) => (window as unknown as FaceHelpers).faceOffset(span, a) - (window as unknown as FaceHelpers).faceOffset(span, b))[0];
         return span.classList.contains('live-room') && face ? { text: face.textContent, offset: (window as unknown as FaceHelpers).faceOffset(span, face) } : null;
       }),
     );
-    expect(faces[0]).toBeNull();
-    expect(faces.slice(1).every((f) => f !== null && f.offset < 1)).toBe(true);
+    expect(faces.length).toBe(4);
+    expect([faces[0], faces[3]]).toEqual([null, null]);
+    expect(faces.slice(1, 3).every((f) => f !== null && f.offset < 1)).toBe(true);
     expect(await words()).toEqual(wordsBefore);
     await page.mouse.up();
     await expect(readout.locator('.live-face')).toHaveCount(0);
@@ -155,7 +157,36 @@ test.describe('Bézier lesson', () => {
     const point = bezierPoint(pts, 0.4);
     const said = `(${point.map((v) => formatNumber(v)).join(', ')})`;
     await expect(readout).toHaveText(`t = 0.4 · B(t) = ${said} · arrow: velocity ÷ 3`);
-    expect(`(${faces.slice(1).map((f) => f!.text).join(', ')})`).toBe(said);
+    expect(`(${faces.slice(1, 3).map((f) => f!.text).join(', ')})`).toBe(said);
+  });
+
+  test('during a drag a badge changes its numbers on faces, keeps its words, and reads as plain text after the lift', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openLesson(page, 'bezier');
+    await lendFaceHelpers(page);
+    const start = badge(page, 'Starts at p0').locator('.badge-detail');
+    const textNodes = () => start.evaluate((node) => [...node.childNodes].filter((n) => n.nodeType === Node.TEXT_NODE).map((n) => n.textContent));
+    const wordsBefore = await textNodes();
+    const [x, y] = await pressHandle(page, 'p0');
+    for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    // B(0) is p0, and both its numbers changed: each shows on a face over its room, in place.
+    const faces = await start.evaluate((node) => {
+      const { faceOver, faceOffset } = window as unknown as FaceHelpers;
+      return [...node.querySelectorAll('.live-room')].map((room) => {
+        const face = faceOver(room as HTMLElement);
+        return face ? { text: face.textContent, offset: faceOffset(room as HTMLElement, face) } : null;
+      });
+    });
+    expect(faces).toHaveLength(2);
+    expect(faces.every((f) => f !== null && f.offset < 1)).toBe(true);
+    expect(await textNodes()).toEqual(wordsBefore);
+    await page.mouse.up();
+    await expect(page.locator('[data-view="notes"] .live-face')).toHaveCount(0);
+    const p0 = (await tableText(page))[0]!;
+    await expect(start).toHaveText(`B(0) = (${p0.join(', ')})`);
+    expect(faces.map((f) => f!.text)).toEqual(p0);
   });
 
   test('the properties hold live, including affine invariance', async ({ page, errors }) => {

@@ -5,7 +5,7 @@ import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
-import { setNumber } from '../live-numbers';
+import { liveText } from '../live-numbers';
 import { handlePointer, type ViewBoxPoint } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
@@ -356,31 +356,15 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   }
 
   /**
-   * The readout under the plot keeps its words and writes only its numbers, each by setNumber:
-   * during a drag a number that changes gets a face of its own (live-numbers.ts), so the line
-   * around it is not laid out again. Laying out that line was 0.05–0.14 ms of a drag's move.
+   * The readout under the plot keeps its words and writes only its numbers (liveText): during a
+   * drag a number that changes gets a face of its own, so the line around it is not laid out
+   * again. Laying out that line was 0.05–0.14 ms of a drag's move.
    */
-  let readoutKey: string | null = null;
-  let readoutNumbers: HTMLElement[] = [];
-  /** What each number last showed: one that did not change is not written, and gets no face. */
-  let readoutShown: string[] = [];
+  const writeTReadout = liveText(tReadout);
   function drawTReadout(scene: CurveScene, t: number) {
     const marker = scene.marker;
-    const numbers = [formatNumber(t, 2), ...(marker?.point.map((x) => formatNumber(x)) ?? [])];
-    const key = marker ? `${marker.label}|${marker.point.length}` : '';
-    if (key !== readoutKey) {
-      readoutKey = key;
-      readoutNumbers = numbers.map(() => el('span'));
-      readoutShown = [];
-      const [tNumber, ...coords] = readoutNumbers;
-      const point = marker ? [` · ${marker.label} = (`, ...coords.flatMap((span, k) => (k ? [', ', span] : [span])), ') · arrow: velocity ÷ 3'] : [];
-      tReadout.replaceChildren('t = ', tNumber!, ...point);
-    }
-    numbers.forEach((text, i) => {
-      if (readoutShown[i] === text) return;
-      readoutShown[i] = text;
-      setNumber(readoutNumbers[i]!, text);
-    });
+    const point = marker ? ` · ${marker.label} = (${marker.point.map((x) => formatNumber(x)).join(', ')}) · arrow: velocity ÷ 3` : '';
+    writeTReadout(`t = ${formatNumber(t, 2)}${point}`);
   }
 
   /** A table row takes the colour of the handle it edits (its row index if none). */

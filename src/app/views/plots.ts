@@ -4,6 +4,7 @@
  */
 import { interleavedToPoints, rescalePoly, sampleCubic } from '../../core';
 import { formatNumber } from '../format';
+import { liveText } from '../live-numbers';
 import { writtenAfterLift } from '../pointer';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
@@ -305,7 +306,9 @@ function createNotes(root: HTMLElement) {
   // A drag changes the badges' details and sometimes a verdict, and the numbers in the notes; the
   // table keeps its cells while its headings and rows stay, and each badge and note keeps its nodes
   // (a note built anew each frame was styled and shaped anew: Drawing rebuilt its list every move).
-  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; detail: HTMLElement }[] = [];
+  // A badge's detail writes its numbers on faces during a drag (liveText): the list of badges
+  // around it is not laid out again as B(0) = (0.5, −0.15) becomes (0.5, 0.3).
+  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; writeDetail: (text: string) => void }[] = [];
   const writeTable = createTableWriter(table);
   return {
     update(model: LessonModel) {
@@ -314,19 +317,23 @@ function createNotes(root: HTMLElement) {
         const label = el('strong');
         const verdict = document.createTextNode('');
         const detail = el('span', { className: 'badge-detail' });
-        const li = el('li', {}, label, verdict, detail);
+        const li = el('li', { className: 'badge live-numbers' }, label, verdict, detail);
         badges.append(li);
-        badgeNodes.push({ li, label, verdict, detail });
+        badgeNodes.push({ li, label, verdict, writeDetail: liveText(detail) });
       }
       while (badgeNodes.length > shown.length) badgeNodes.pop()!.li.remove();
       shown.forEach((b, i) => {
-        const { li, label, verdict, detail } = badgeNodes[i]!;
-        setAttr(li, 'class', `badge ${b.on ? 'on' : 'off'}`);
+        const { li, label, verdict, writeDetail } = badgeNodes[i]!;
+        // By class, not the whole attribute: a face's host carries a class of its own (live-host).
+        if (!li.classList.contains(b.on ? 'on' : 'off')) {
+          li.classList.toggle('on', b.on);
+          li.classList.toggle('off', !b.on);
+        }
         setAttr(li, 'data-badge', b.label);
         setAttr(li, 'data-on', String(b.on));
         setText(label, b.label);
         setText(verdict, ` ${b.on ? '✓ holds' : '✗ broken'} `);
-        setText(detail, b.detail);
+        writeDetail(b.detail);
       });
       setText(warning, model.warning ?? '');
       setHidden(warning, !model.warning);
