@@ -1,5 +1,6 @@
 import { MAX_COORDINATE } from './input';
 import { checkPointCount, type LessonDefinition, type LessonState } from './lesson';
+import { writtenAfterLift } from './pointer';
 
 const PREFIX = 'spline-lab:v1:lesson:';
 
@@ -48,6 +49,19 @@ export function loadState(lesson: LessonDefinition): { state: LessonState; notic
 
 const pending = new Map<string, LessonState>();
 
+function writeState(lessonId: string, state: LessonState): void {
+  try {
+    storage()?.setItem(PREFIX + lessonId, JSON.stringify(state));
+  } catch {
+    // quota or disabled storage: the lesson still works, it just won't survive a reload
+  }
+}
+/**
+ * During a drag the state is written when the pointer lifts, as the link is: a localStorage
+ * write is synchronous, and one every 300 ms cost a drag 30 µs per move on average.
+ */
+const writeAfterLift = writtenAfterLift<[string, LessonState]>(([lessonId, state]) => writeState(lessonId, state));
+
 /** Saves the newest state at most every 300 ms: drags produce a state per frame. */
 export function saveState(lessonId: string, state: LessonState): void {
   const scheduled = pending.has(lessonId);
@@ -56,11 +70,7 @@ export function saveState(lessonId: string, state: LessonState): void {
   window.setTimeout(() => {
     const latest = pending.get(lessonId);
     pending.delete(lessonId);
-    try {
-      storage()?.setItem(PREFIX + lessonId, JSON.stringify(latest));
-    } catch {
-      // quota or disabled storage: the lesson still works, it just won't survive a reload
-    }
+    if (latest) writeAfterLift([lessonId, latest]);
   }, 300);
 }
 

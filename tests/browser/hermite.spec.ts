@@ -1,9 +1,8 @@
 import { cubicCoefficientsExact } from '../../src/core';
-import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, tableText, test } from './fixtures';
+import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, tablePoints, tableText, test } from './fixtures';
 
 const COEFFICIENT_AXES = ['x', 'y'] as const;
 
-/** What the core says the coefficients are for the geometry currently in the table. */
 /** The core's exact coefficients for geometry rows of exact strings (row i, axis k). */
 function coefficientsOf(rows: string[][]): Record<string, string[]> {
   return Object.fromEntries(COEFFICIENT_AXES.map((name, k) => [name, cubicCoefficientsExact('hermite', [0, 1, 2, 3].map((row) => rows[row]![k]!)).map(String)]));
@@ -14,10 +13,16 @@ async function coreCoefficients(page: import('@playwright/test').Page) {
   return coefficientsOf(await tableText(page));
 }
 
-/** The core's coefficients for the state saved a moment after each change: it is current during a drag, when the table may wait out of sight. */
-async function savedCoefficients(page: import('@playwright/test').Page) {
-  const points = await page.evaluate(() => (JSON.parse(localStorage.getItem('spline-lab:v1:lesson:hermite') ?? '{}') as { points?: number[][] }).points);
-  return points ? coefficientsOf(points.map((p) => p.map(String))) : null;
+/**
+ * The core's coefficients for the geometry the equations in sight show (each constraint's value,
+ * \htmlClass{gJ}{value}): current during a drag, when the table may wait out of sight and the
+ * state is saved only at the lift.
+ */
+async function equationCoefficients(page: import('@playwright/test').Page) {
+  const blocks = await page.locator('[data-view="equations"] .tex').evaluateAll((nodes) => nodes.map((n) => (n as HTMLElement).dataset.tex ?? ''));
+  const exact = (tex: string) => tex.replace(/^(-?)\\tfrac\{(\d+)\}\{(\d+)\}$/, '$1$2/$3');
+  const axes = blocks.map((tex) => [...tex.matchAll(/\\htmlClass\{g\d\}\{((?:[^{}]|\{[^{}]*\})*)\}/g)].map((m) => exact(m[1]!)));
+  return coefficientsOf([0, 1, 2, 3].map((row) => axes.map((values) => values[row]!)));
 }
 
 test.describe('Hermite lesson', () => {
@@ -87,10 +92,8 @@ test.describe('Hermite lesson', () => {
     expect((await coefficients.boundingBox())!.y).toBeGreaterThan(800);
     const [x, y] = await pressHandle(page, 'p1');
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
-    await expect.poll(async () => (await savedCoefficients(page))?.x).not.toEqual(['3', '-5', '1', '3']);
-    // The state is saved 300 ms after a change: by then the last move's is.
-    await page.waitForTimeout(400);
-    const during = (await savedCoefficients(page))!;
+    await expect.poll(async () => (await equationCoefficients(page)).x).not.toEqual(['3', '-5', '1', '3']);
+    const during = await equationCoefficients(page);
     await coefficients.evaluate((panel) => panel.scrollIntoView());
     await expect.poll(() => shownCoefficients(page)).toEqual(during);
     await page.evaluate(() => window.scrollTo(0, 0));
@@ -201,6 +204,21 @@ test.describe('Hermite lesson', () => {
     const steps = page.locator('[data-role="derivation"] li');
     expect(await steps.count()).toBeGreaterThan(3);
     await expect(steps.last()).toContainText('M = C⁻¹R');
+  });
+
+  test('a drag saves its state once, when the pointer lifts', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const saved = () => page.evaluate(() => localStorage.getItem('spline-lab:v1:lesson:hermite'));
+    const before = await saved();
+    const [x, y] = await pressHandle(page, 'p0');
+    for (let i = 1; i <= 6; i++) await page.mouse.move(x + 6 * i, y - 4 * i);
+    // Longer than the 300 ms a typed change waits: the drag is still not written.
+    await page.waitForTimeout(700);
+    expect(await saved()).toBe(before);
+    await page.mouse.up();
+    const moved = (await tablePoints(page))[0];
+    await expect.poll(async () => (JSON.parse((await saved()) ?? '{}') as { points?: number[][] }).points?.[0]).toEqual(moved);
   });
 
   test('state survives a reload; Reset restores the lecture’s numbers', async ({ page, errors }) => {
