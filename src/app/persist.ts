@@ -57,10 +57,16 @@ function writeState(lessonId: string, state: LessonState): void {
   }
 }
 /**
- * During a drag the state is written when the pointer lifts, as the link is: a localStorage
- * write is synchronous, and one every 300 ms cost a drag 30 µs per move on average.
+ * During a drag a lesson's state is written when the pointer lifts, as the link is: a
+ * localStorage write is synchronous, and one every 300 ms cost a drag 30 µs per move on average.
+ * One writer per lesson, so a page of several lessons keeps each one's newest state.
  */
-const writeAfterLift = writtenAfterLift<[string, LessonState]>(([lessonId, state]) => writeState(lessonId, state));
+const writers = new Map<string, (state: LessonState) => void>();
+function writerFor(lessonId: string): (state: LessonState) => void {
+  let write = writers.get(lessonId);
+  if (!write) writers.set(lessonId, (write = writtenAfterLift((state: LessonState) => writeState(lessonId, state))));
+  return write;
+}
 
 /** Saves the newest state at most every 300 ms: drags produce a state per frame. */
 export function saveState(lessonId: string, state: LessonState): void {
@@ -70,7 +76,7 @@ export function saveState(lessonId: string, state: LessonState): void {
   window.setTimeout(() => {
     const latest = pending.get(lessonId);
     pending.delete(lessonId);
-    if (latest) writeAfterLift([lessonId, latest]);
+    if (latest) writerFor(lessonId)(latest);
   }, 300);
 }
 

@@ -245,8 +245,9 @@ const changesTo = (last: Typeset, values: Value[]): Change[] =>
 const digitsOnly = ({ value, old, slot }: Change) => value.form === old.form && value.negative === old.negative && slot.digits !== null;
 const alone = ({ value, old }: Change) => old.entry && value.form !== 'frac' && old.form !== 'frac';
 
-/** Whether `last`, of the same shape, can be patched to show `next`: every value and sign that changes can be. */
+/** Whether `last`, of the same shape, can be patched to show `next`: it has its value slots, and every value and sign that changes can be. */
 function canPatch(last: Typeset, next: Parsed): boolean {
+  if (!last.slots) return false;
   const signsChange = next.signs.some((sign, i) => sign !== last.signs[i]);
   return !(signsChange && !last.signSlots) && changesTo(last, next.values).every((c) => digitsOnly(c) || alone(c));
 }
@@ -474,7 +475,7 @@ function swapKept(el: HTMLElement, tex: string, display: boolean, next: Parsed):
   const shapes = kept.get(el);
   const back = shapes?.get(shapeKey(display, next.shape));
   const last = typeset.get(el);
-  if (!back || !last || !back.last.slots || !canPatch(back.last, next)) return false;
+  if (!back || !last || !canPatch(back.last, next)) return false;
   keep(el, last);
   el.replaceChildren(...back.nodes);
   typeset.set(el, back.last);
@@ -525,7 +526,7 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
   }
   // Read for a patch, and during a drag for a shape kept from before, too.
   const next = last && (last.slots || isPointerDown()) ? valuesOf(tex) : null;
-  if (next && last!.slots && last!.display === display && next.shape === last!.shape && canPatch(last!, next)) {
+  if (next && last!.display === display && next.shape === last!.shape && canPatch(last!, next)) {
     patchTo(el, last!, tex, next);
     return;
   }

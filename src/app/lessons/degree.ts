@@ -89,10 +89,14 @@ function countParts(n: number): CountParts {
   return parts;
 }
 
+/** The bounding box of the points: its lowest and highest x and y. */
+function boxOf(points: readonly (readonly number[])[]): { lo: number[]; hi: number[] } {
+  return { lo: [0, 1].map((k) => Math.min(...points.map((p) => p[k]!))), hi: [0, 1].map((k) => Math.max(...points.map((p) => p[k]!))) };
+}
+
 /** Euclidean distance of the farthest sample outside the bounding box of the points (0 when all are inside). */
 function farthestOutside(samples: readonly (readonly number[])[], points: readonly (readonly number[])[]): number {
-  const lo = [0, 1].map((k) => Math.min(...points.map((p) => p[k]!)));
-  const hi = [0, 1].map((k) => Math.max(...points.map((p) => p[k]!)));
+  const { lo, hi } = boxOf(points);
   return samples.reduce((far, s) => Math.max(far, Math.hypot(...[0, 1].map((k) => Math.max(0, lo[k]! - s[k]!, s[k]! - hi[k]!)))), 0);
 }
 
@@ -182,10 +186,11 @@ export const degree = defineLesson({
     if (state.options.showPiecewise) shapes.push({ id: 'catmull-rom', segments: pieces, role: 'alt', label: `${pieces.length} Catmull-Rom cubic${pieces.length === 1 ? '' : 's'}` });
 
     // The window follows the wiggle only a little way, so a wild polynomial cannot shrink the points to a dot.
-    const lo = [0, 1].map((k) => Math.min(...points.map((p) => p[k]!)));
-    const hi = [0, 1].map((k) => Math.max(...points.map((p) => p[k]!)));
-    const reach = WINDOW_REACH * Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, 1);
-    const reined = () => samples.map((s) => s.map((x, k) => Math.min(hi[k]! + reach, Math.max(lo[k]! - reach, x))));
+    const reined = () => {
+      const { lo, hi } = boxOf(points);
+      const reach = WINDOW_REACH * Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, 1);
+      return samples.map((s) => s.map((x, k) => Math.min(hi[k]! + reach, Math.max(lo[k]! - reach, x))));
+    };
     const handles: Handle[] = points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: i % 4, kind: 'point', row: i }));
 
     const perAxis = (): PerAxisModel => ({
