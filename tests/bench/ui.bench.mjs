@@ -291,13 +291,23 @@ async function dragFirstHandle(tab) {
   return measured;
 }
 
-/** The same drag on the hand-written SVG page: what the embed's DOM changes cost with no app around them. */
+/**
+ * The same drag on the hand-written SVG page: what the embed's DOM changes cost with no app
+ * around them. Its cold loads, measured as a lesson's are, are the browser's own cost of
+ * opening a page on this machine (a new renderer, the navigation, the first frame).
+ */
 async function measureFloor() {
+  const loads = [];
+  for (let i = 0; i < LOADS; i++) {
+    const load = await measureLoad({ path: 'svg-floor.html', viewport: LAPTOP });
+    loads.push(load.info.ms);
+    await load.context.close();
+  }
   const tab = await browser.newPage({ viewport: LAPTOP });
   await tab.goto(`${base}svg-floor.html`);
   const measured = await dragFirstHandle(tab);
   await tab.close();
-  return measured;
+  return { ...measured, interactiveMs: median(loads) };
 }
 
 async function measurePage(page) {
@@ -375,9 +385,9 @@ try {
   const row = (cells) => cells.map((c, i) => (i === 0 ? pad(c, widths[i]) : padL(c, widths[i]))).join(' ');
   console.log(`\n${row(head)}`);
   /** A reference page's row: the medians of its drags, and no load figures. */
-  const referenceRow = (label, { runs, framed }) => {
+  const referenceRow = (label, { runs, framed, interactiveMs }) => {
     const m = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu'].map((k) => [k, median(runs.map((b) => b[k]))]));
-    console.log(row([label, fmt(m.work), fmt(m.script), fmt(m.style), fmt(m.layout), fmt(m.task), fmt(m.cpu), fmt(atCpu(m)), framed.frames, framed.dropped, fmt(framed.worstFrameMs, 1), '', '', '', '', '', '', '']));
+    console.log(row([label, fmt(m.work), fmt(m.script), fmt(m.style), fmt(m.layout), fmt(m.task), fmt(m.cpu), fmt(atCpu(m)), framed.frames, framed.dropped, fmt(framed.worstFrameMs, 1), interactiveMs === undefined ? '' : fmt(interactiveMs, 0), '', '', '', '', '', '']));
     return m;
   };
   const empty = referenceRow('(empty page)', blank);
@@ -390,6 +400,7 @@ try {
   if (heavy) console.log(`\nHeaviest of ${HEAVIEST.join(', ')} at either size: ${heavy.name}, ${fmt(heavy.work)} ms/move (${fmt(atCpu(heavy))} at cpu).`);
   console.log(`The empty page is the floor: the browser's own cost of a pointer move (task ${fmt(empty.task)} ms), reported, not budgeted.`);
   console.log(`The svg floor is the embed's DOM changes made by hand on a bare page (svg-floor.html): ${fmt(floorRow.work)} ms/move, ${fmt(floorRow.work / PRIMER.msPerMove)}× the Primer, which draws on a canvas.`);
+  console.log(`That bare page is interactive at ${fmt(floor.interactiveMs, 0)} ms: opening any page costs that here, and a lesson's interactive time above it is the lesson's.`);
 
   console.log('\nBudgets');
   const failures = [];
