@@ -1,4 +1,4 @@
-import { isPointerDown, onPointerLift } from './pointer';
+import { isPointerDown, onPointerLift, writtenAtReadingPace } from './pointer';
 import { el, setText } from './views/registry';
 
 /**
@@ -19,7 +19,7 @@ import { el, setText } from './views/registry';
  * shrink until the pointer lifts, so nothing in the formula shifts sideways as the digits
  * change. When the pointer lifts every number shows its own digits again, as a fresh typeset
  * would. A block of plain text marked `.live-numbers` (the curve view's readout, a badge) keeps
- * its numbers the same way (liveText).
+ * its numbers the same way, rewritten at a reader's pace (liveText).
  */
 
 interface Face {
@@ -132,22 +132,29 @@ export function liveText(into: HTMLElement): (text: string) => void {
   let numbers: HTMLElement[] = [];
   /** What each number last showed: one that did not change is not written, and gets no face. */
   let shown: string[] = [];
+  // During a drag the numbers change at a reader's pace: each one written is laid out again
+  // (a tenth of the lone-curve embed's work per move went on its readout's two numbers).
+  const writeNumbers = writtenAtReadingPace((values: string[]) =>
+    values.forEach((value, i) => {
+      if (shown[i] === value) return;
+      shown[i] = value;
+      setNumber(numbers[i]!, value);
+    }),
+  );
   return (text) => {
     const values = text.match(NUMBER) ?? [];
     const between = text.split(NUMBER);
     const key = between.join('\u0000');
-    if (key !== words) {
+    const fresh = key !== words;
+    if (fresh) {
       words = key;
       dropFaces(into);
       numbers = values.map(() => el('span'));
       shown = [];
       into.replaceChildren(...between.flatMap((w, i) => [...(w ? [w] : []), ...(numbers[i] ? [numbers[i]] : [])]));
     }
-    values.forEach((value, i) => {
-      if (shown[i] === value) return;
-      shown[i] = value;
-      setNumber(numbers[i]!, value);
-    });
+    // New words come with their numbers at once: a badge that turns from "holds" to "fails" says so in that frame.
+    writeNumbers(values, fresh);
   };
 }
 

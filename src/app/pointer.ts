@@ -45,3 +45,36 @@ export function writtenAfterLift<T>(write: (value: T) => void): (value: T) => vo
     pending = { value };
   };
 }
+
+/** How often a drag rewrites text that is read rather than watched: digits that change sixty times a second cannot be read. */
+export const READING_PACE_MS = 125;
+
+/**
+ * A writer for text that is read rather than watched (a readout's digits, a badge's numbers):
+ * during a drag it writes at most once every READING_PACE_MS, the newest value at the end of
+ * each interval and when the pointer lifts; with no pointer down, or with `now`, it writes at once.
+ */
+export function writtenAtReadingPace<T>(write: (value: T) => void): (value: T, now?: boolean) => void {
+  let pending: { value: T } | null = null;
+  let writtenAt = -Infinity;
+  let timer = 0;
+  let stopListening: (() => void) | null = null;
+  const writeNow = (value: T) => {
+    pending = null;
+    clearTimeout(timer);
+    timer = 0;
+    stopListening?.();
+    stopListening = null;
+    writtenAt = performance.now();
+    write(value);
+  };
+  const writePending = () => pending && writeNow(pending.value);
+  return (value, now = false) => {
+    if (!down || now) return writeNow(value);
+    pending = { value };
+    const wait = READING_PACE_MS - (performance.now() - writtenAt);
+    if (wait <= 0) return writeNow(value);
+    timer ||= window.setTimeout(writePending, wait);
+    stopListening ??= onPointerLift(writePending);
+  };
+}

@@ -2,6 +2,7 @@
 import { bezierPoint, cubicCoefficientsExact, lagrangeExact, polyToTeX } from '../../src/core';
 import { dragHandle, expect, firstFrame, lendFaceHelpers, openLesson, pressHandle, shownCoefficients, tablePoints, tableText, test, type FaceHelpers } from './fixtures';
 import { formatNumber } from '../../src/app/format';
+import { READING_PACE_MS } from '../../src/app/pointer';
 import type { Page } from '@playwright/test';
 
 const badge = (page: Page, label: string) => page.locator(`[data-badge="${label}"]`);
@@ -138,6 +139,8 @@ test.describe('Bézier lesson', () => {
     const wordsBefore = await words();
     const [x, y] = await pressHandle(page, 'p1');
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
+    // The numbers follow at a reader's pace: the newest are written within one interval.
+    await page.waitForTimeout(2 * READING_PACE_MS);
     // x and y of B(0.4) changed and show on faces over their unseen digits; t did not, and has
     // none, nor has the 3 of "velocity ÷ 3".
     const faces = await readout.evaluate((node) =>
@@ -160,6 +163,41 @@ test.describe('Bézier lesson', () => {
     expect(`(${faces.slice(1, 3).map((f) => f!.text).join(', ')})`).toBe(said);
   });
 
+  test('during a drag the readout and the badges write their numbers at a reader’s pace, and the newest at the lift', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openLesson(page, 'bezier');
+    // When each block's numbers were written during the drag: the text of its faces, or of its numbers before they have faces.
+    await page.evaluate(() => {
+      const w = window as unknown as { writes: number[][] };
+      w.writes = [];
+      document.querySelectorAll('[data-role="t-readout"], .badge-detail').forEach((node, i) => {
+        w.writes[i] = [];
+        new MutationObserver(() => w.writes[i]!.push(performance.now())).observe(node, { subtree: true, characterData: true });
+      });
+    });
+    const [x, y] = await pressHandle(page, 'p0');
+    const moves = 40;
+    for (let i = 1; i <= moves; i++) await page.mouse.move(x + 3 * i, y - 2 * i);
+    await page.waitForTimeout(2 * READING_PACE_MS);
+    const writes = await page.evaluate(() => (window as unknown as { writes: number[][] }).writes);
+    // Every move changes B(t) and B(0): written each frame, they would be a move apart.
+    const written = writes.filter((times) => times.length > 1);
+    expect(written.length).toBeGreaterThanOrEqual(2);
+    for (const times of written) {
+      const gaps = times.slice(1).map((t, k) => t - times[k]!);
+      expect(Math.min(...gaps)).toBeGreaterThan(READING_PACE_MS - 10);
+    }
+    // A last move, lifted at once: the lift writes its numbers, not the interval's.
+    await page.mouse.move(x + 3 * moves + 40, y - 2 * moves - 30);
+    await page.mouse.up();
+    await expect(page.locator('[data-view="notes"] .live-face')).toHaveCount(0);
+    const p0 = (await tableText(page))[0]!;
+    expect(await badge(page, 'Starts at p0').locator('.badge-detail').textContent()).toBe(`B(0) = (${p0.join(', ')})`);
+    const pts = await tablePoints(page);
+    expect(await page.locator('[data-role="t-readout"]').textContent()).toBe(`t = 0.4 · B(t) = (${bezierPoint(pts, 0.4).map((v) => formatNumber(v)).join(', ')}) · arrow: velocity ÷ 3`);
+  });
+
   test('during a drag a badge changes its numbers on faces, keeps its words, and reads as plain text after the lift', async ({ page, errors }) => {
     void errors;
     await page.setViewportSize({ width: 1920, height: 1080 });
@@ -170,6 +208,7 @@ test.describe('Bézier lesson', () => {
     const wordsBefore = await textNodes();
     const [x, y] = await pressHandle(page, 'p0');
     for (let i = 1; i <= 8; i++) await page.mouse.move(x + 7 * i, y - 5 * i);
+    await page.waitForTimeout(2 * READING_PACE_MS);
     await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
     // B(0) is p0, and both its numbers changed: each shows on a face over its room, in place.
     const faces = await start.evaluate((node) => {

@@ -6,6 +6,7 @@ import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
+import { READING_PACE_MS } from '../pointer';
 import { handlePointer, type ViewBoxPoint } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
@@ -16,8 +17,6 @@ const PAD = 24;
 const SNAPS_PER_UNIT = 20;
 const KEY_STEP = 0.1;
 const KEY_STEP_LARGE = 1;
-/** How often a drag writes the table of exact values while it is in sight: eight times a second. */
-const TABLE_PACE_MS = 125;
 const frameFor = (bounds: [number, number, number, number]): Frame => fitFrame(bounds, { width: W, height: H, pad: PAD });
 
 function niceStep(span: number): number {
@@ -445,7 +444,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     tableWaiting.show(table);
   }
   function showTableAtPace() {
-    const wait = TABLE_PACE_MS - (performance.now() - tableWrittenAt);
+    const wait = READING_PACE_MS - (performance.now() - tableWrittenAt);
     if (wait <= 0) return showTable();
     tableWaiting.wait(table);
     tableDue ||= window.setTimeout(showTable, wait);
