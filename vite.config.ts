@@ -41,7 +41,8 @@ const woff2Only: Plugin = {
  * KaTeX loads as a deferred script of its own (its published build, which sets `window.katex`),
  * before the page's: the browser compiles the two at once, each on a thread of its own, where a
  * single script was compiled on one while the main thread waited. Lessons were interactive
- * 30 ms sooner (median of 15 interleaved cold loads, 10–44 ms by lesson), for one more request.
+ * 11–29 ms sooner on four pages and the same on a fifth (medians of 15 interleaved cold loads),
+ * for one more request.
  */
 const KATEX_BUILD = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.js'));
 const katexFile = `assets/katex-${createHash('sha256').update(KATEX_BUILD).digest('hex').slice(0, 8)}.js`;
