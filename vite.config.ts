@@ -44,8 +44,13 @@ const woff2Only: Plugin = {
  * 11–29 ms sooner on four pages and the same on a fifth (medians of 15 interleaved cold loads),
  * for one more request.
  */
-const KATEX_BUILD = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.js'));
-const katexFile = `assets/katex-${createHash('sha256').update(KATEX_BUILD).digest('hex').slice(0, 8)}.js`;
+/** KaTeX's build and its hashed name, read when a page build first asks (not when Vitest loads this file). */
+let katexBuild: { source: Buffer; fileName: string } | null = null;
+function katexAsset(): { source: Buffer; fileName: string } {
+  if (katexBuild) return katexBuild;
+  const source = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.js'));
+  return (katexBuild = { source, fileName: `assets/katex-${createHash('sha256').update(source).digest('hex').slice(0, 8)}.js` });
+}
 const katexScript: Plugin = {
   name: 'spline-lab-katex-script',
   apply: 'build',
@@ -53,11 +58,11 @@ const katexScript: Plugin = {
   enforce: 'post',
   config: () => ({ build: { rollupOptions: { external: ['katex'], output: { globals: { katex: 'katex' } } } } }),
   generateBundle() {
-    this.emitFile({ type: 'asset', fileName: katexFile, source: KATEX_BUILD });
+    this.emitFile({ type: 'asset', ...katexAsset() });
   },
   transformIndexHtml: {
     order: 'post',
-    handler: (html) => html.replace('<script defer', `<script defer src="./${katexFile}"></script>\n    <script defer`),
+    handler: (html) => html.replace('<script defer', `<script defer src="./${katexAsset().fileName}"></script>\n    <script defer`),
   },
 };
 
