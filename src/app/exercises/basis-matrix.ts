@@ -15,6 +15,7 @@ import {
   type Rational,
 } from '../../core';
 import { commonFactor } from '../model/cubic';
+import { once } from '../model/lazy';
 import { texLabelText } from '../tex';
 import { conditionName, explainConstraintRows, listWords, texNumber, type Pitfall } from './grade';
 import { COEFFICIENT_COLUMNS, gridPart, labels } from './parts';
@@ -69,7 +70,8 @@ const FAMILIES: Record<CubicKind, FamilyText> = {
 
 const CONDITION_ROWS: Label[] = labels([['P(0)', 'P(0)'], ['P(1)', 'P(1)'], ["P'(0)", 'P′(0)'], ["P'(1)", 'P′(1)']]);
 const C = ENDPOINT_CONSTRAINTS.map((c) => constraintRow(c));
-const HERMITE_M = familySystem('hermite').basis;
+/** Solved when an exercise first needs it, not as the bundle loads. */
+const hermiteBasis = once(() => familySystem('hermite').basis);
 
 /** R with its tangent rows (3 and 4) divided by `factor`: what forgetting the factor gives. */
 function withoutTangentFactor(R: readonly (readonly Rational[])[], factor: string): Rational[][] {
@@ -152,7 +154,7 @@ function partsFor(kind: CubicKind): ExercisePart[] {
   const scaled = M.map((row) => row.map((x) => x.div(factor)));
   const basisPitfalls: Pitfall[] = tangent
     ? [{
-        matrix: matMul(HERMITE_M, withoutTangentFactor(R, tangent.factor)),
+        matrix: matMul(hermiteBasis(), withoutTangentFactor(R, tangent.factor)),
         mistake: tangent.mistake,
         message: `This is the matrix you get without ${tangent.words}: put the factor back into R and solve again.`,
       }]
@@ -171,7 +173,7 @@ function partsFor(kind: CubicKind): ExercisePart[] {
           'Two rows come at once: the $P(0)$ condition is $d$ alone and the $P\'(0)$ condition is $c$ alone, so row $d$ of $M$ is row 1 of $R$, and row $c$ is row 3 of $R$.',
           kind === 'hermite'
             ? 'For Hermite $R = I$, so $M = C^{-1}$. Check your answer the way the lecture does: $M\\,C$ must be the identity.'
-            : `Every family's $M$ is the Hermite basis matrix times its $R$: $M = ${matrixOf(HERMITE_M)}\\,R$.`,
+            : `Every family's $M$ is the Hermite basis matrix times its $R$: $M = ${matrixOf(hermiteBasis())}\\,R$.`,
         ],
         solution: [
           ...rowReduction(ENDPOINT_CONSTRAINTS, R, 'M'),

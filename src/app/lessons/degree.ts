@@ -62,12 +62,15 @@ export function polynomialThrough(points: readonly (readonly number[])[]): numbe
   return axes(points).map((values) => lagrangeCoefficients(values, nodes));
 }
 
-/** Catmull-Rom's Lebesgue constant, max over t of Σ|bⱼ(t)| for its blending functions: the most a nudge can grow. */
-const CATMULL_ROM_LEBESGUE = (() => {
+/**
+ * Catmull-Rom's Lebesgue constant, max over t of Σ|bⱼ(t)| for its blending functions: the most a
+ * nudge can grow. Found when first read, not when the bundle loads: every page paid 8 ms for it.
+ */
+const catmullRomLebesgue = once(() => {
   const m = basisMatrix('catmull-rom');
   const blending = [0, 1, 2, 3].map((j) => m.map((row) => row[j]!));
   return Math.max(...uniformParams(0, 1, 101).map((t) => blending.reduce((sum, b) => sum + Math.abs(evalPoly(b, t)), 0)));
-})();
+});
 
 /** What depends on the number of points alone, found once per count: a drag keeps the count. */
 interface CountParts {
@@ -222,21 +225,21 @@ export const degree = defineLesson({
         ['degree', String(last), '3'],
         ['pieces', '1', String(pieces.length)],
         ['multiply-adds per sample and axis', String(last), '3'],
-        ['Lebesgue constant Λ', rounded(lebesgue), rounded(CATMULL_ROM_LEBESGUE)],
+        ['Lebesgue constant Λ', rounded(lebesgue), rounded(catmullRomLebesgue())],
         ['overshoot past the points’ box', rounded(farthestOutside(samples, points)), rounded(farthestOutside(pieceSamples(), points))],
         ['moving one point changes', 'the whole curve', `at most ${Math.min(4, pieces.length)} piece${pieces.length === 1 ? '' : 's'}`],
       ],
     });
     const notes = () => [
       `Each extra point raises the degree by one, so every sample costs one more multiply-add per coordinate, and for equally spaced t the Lebesgue constant Λ roughly doubles. ` +
-        `The Catmull-Rom pieces stay cubic: 3 multiply-adds, and a nudge grows by at most ${rounded(CATMULL_ROM_LEBESGUE)}, however many points there are.`,
+        `The Catmull-Rom pieces stay cubic: 3 multiply-adds, and a nudge grows by at most ${rounded(catmullRomLebesgue())}, however many points there are.`,
       'The one polynomial answers to every point at once, so dragging any point moves all of it; a Catmull-Rom piece listens only to the four points around it.',
       ...twistNotes(points),
     ];
     const warning =
       lebesgue > ILL_CONDITIONED
         ? `Ill-conditioned: Λ ≈ ${rounded(lebesgue)} for ${n} equally spaced nodes. Nudging the points by ${NUDGE} (one arrow-key step) can move the polynomial by up to ` +
-          `${rounded(lebesgue * NUDGE)} between the nodes; the Catmull-Rom pieces move by at most ${rounded(CATMULL_ROM_LEBESGUE * NUDGE)}.`
+          `${rounded(lebesgue * NUDGE)} between the nodes; the Catmull-Rom pieces move by at most ${rounded(catmullRomLebesgue() * NUDGE)}.`
         : null;
     // The notes and their table sit below the first screen: a drag computes them only once they are read.
     return lazy({ scene, ...(warning ? { warning } : {}) }, { perAxis, table, notes });
