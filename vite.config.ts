@@ -1,6 +1,7 @@
 import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import { posix } from 'node:path';
 import { defineConfig, type Plugin } from 'vitest/config';
 
 /**
@@ -66,11 +67,38 @@ const katexScript: Plugin = {
   },
 };
 
+/**
+ * The page's stylesheet (KaTeX's and ours, one file with cssCodeSplit off) goes into the page
+ * itself as a <style>. The script used to insert it in its first task, so until the script ran
+ * the page painted unstyled (a Times "Skip to the lesson" link); now its first paint is styled,
+ * and the sheet is parsed while the scripts compile. Interactive moved within the noise (medians
+ * of 17 interleaved cold loads on six pages, −24 to +7 ms), with no request more. Its url()s,
+ * written relative to the stylesheet, are rewritten relative to the page.
+ */
+const inlineStylesheet: Plugin = {
+  name: 'spline-lab-inline-stylesheet',
+  apply: 'build',
+  enforce: 'post',
+  transformIndexHtml: {
+    order: 'post',
+    handler: (html, { bundle }) =>
+      html.replace(/<link rel="stylesheet"[^>]*href="\.\/([^"]+\.css)"[^>]*>/g, (link, fileName: string) => {
+        const asset = bundle?.[fileName];
+        if (asset?.type !== 'asset' || String(asset.source).includes('</style')) return link;
+        delete bundle![fileName];
+        const folder = posix.dirname(fileName);
+        const css = String(asset.source).replace(/url\((?!data:)(["']?)([^)"']+)\1\)/g, (_, quote: string, url: string) => `url(${quote}./${posix.join(folder, url)}${quote})`);
+        return `<style>${css}</style>`;
+      }),
+  },
+};
+
 const page = (input: string) => ({
-  plugins: [woff2Only, classicScript, katexScript],
+  plugins: [woff2Only, classicScript, katexScript, inlineStylesheet],
   build: {
     target: 'es2022',
     emptyOutDir: entry === 'app',
+    cssCodeSplit: false,
     rollupOptions: { input, output: { format: 'iife' as const, inlineDynamicImports: true } },
   },
 });

@@ -40,6 +40,26 @@ test('KaTeX loads once, as a script of its own ahead of the page’s (the two co
   }
 });
 
+test('the stylesheet comes inside each page: no stylesheet request, none written by a script, KaTeX’s faces found from the page', async ({ page, errors }) => {
+  void errors;
+  const requested: string[] = [];
+  page.on('request', (r) => requested.push(r.url()));
+  for (const path of ['./#/hermite', './embed.html#/bezier?views=basis-matrix']) {
+    const html = await (await page.goto(path))!.text();
+    await expect(page.locator('.katex').first()).toBeVisible();
+    // One <style> in the page as it was sent, holding KaTeX's rules and ours.
+    const styles = html.match(/<style>[\s\S]*?<\/style>/g) ?? [];
+    expect(styles).toHaveLength(1);
+    expect(styles[0]).toContain('.katex .vlist');
+    expect(styles[0]).toContain('.views-grid');
+    expect(await page.evaluate(() => document.querySelectorAll('style, link[rel="stylesheet"]').length)).toBe(1);
+    // Its font URLs point into assets/ from the page: a face no first screen needs loads from there.
+    expect(styles[0]).toMatch(/url\(\.\/assets\/KaTeX_Main-Bold-[\w-]+\.woff2\)/);
+    expect(await page.evaluate(async () => (await document.fonts.load('700 20px KaTeX_Main', 'x')).map((f) => f.status))).toEqual(['loaded']);
+  }
+  expect(requested.filter((url) => /\.css(\?|$)/.test(url))).toEqual([]);
+});
+
 test('the fonts of the first formulas come with the script: no request for them, loaded before the first formula', async ({ page, errors }) => {
   void errors;
   const fonts: string[] = [];
