@@ -49,32 +49,45 @@ export function writtenAfterLift<T>(write: (value: T) => void): (value: T) => vo
 /** How often a drag rewrites text that is read rather than watched: digits that change sixty times a second cannot be read. */
 export const READING_PACE_MS = 125;
 
+/** A writer at a reader's pace (writtenAtReadingPace). */
+export interface PacedWriter<T> {
+  (value: T, now?: boolean): void;
+  /** Drops the write that is due, if one is: whatever writes the text instead makes it needless. */
+  cancel(): void;
+}
+
 /**
- * A writer for text that is read rather than watched (a readout's digits, a badge's numbers):
- * during a drag it writes at most once every READING_PACE_MS, the newest value at the end of
- * each interval and when the pointer lifts; with no pointer down, or with `now`, it writes at once.
+ * A writer for text that is read rather than watched (a readout's digits, a badge's numbers, the
+ * point table's fields): during a drag it writes at most once every READING_PACE_MS, the newest
+ * value at the end of each interval and when the pointer lifts; with no pointer down, or with
+ * `now`, it writes at once. `held` runs each time a value is held back (the table marks itself busy).
  */
-export function writtenAtReadingPace<T>(write: (value: T) => void): (value: T, now?: boolean) => void {
+export function writtenAtReadingPace<T>(write: (value: T) => void, held?: () => void): PacedWriter<T> {
   let pending: { value: T } | null = null;
   let writtenAt = -Infinity;
   let timer = 0;
   let stopListening: (() => void) | null = null;
-  const writeNow = (value: T) => {
+  const cancel = () => {
     pending = null;
     clearTimeout(timer);
     timer = 0;
     stopListening?.();
     stopListening = null;
+  };
+  const writeNow = (value: T) => {
+    cancel();
     writtenAt = performance.now();
     write(value);
   };
   const writePending = () => pending && writeNow(pending.value);
-  return (value, now = false) => {
+  const paced = (value: T, now = false) => {
     if (!down || now) return writeNow(value);
-    pending = { value };
     const wait = READING_PACE_MS - (performance.now() - writtenAt);
     if (wait <= 0) return writeNow(value);
+    pending = { value };
+    held?.();
     timer ||= window.setTimeout(writePending, wait);
     stopListening ??= onPointerLift(writePending);
   };
+  return Object.assign(paced, { cancel });
 }

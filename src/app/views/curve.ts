@@ -6,7 +6,7 @@ import type { CurveScene, CurveShape, Handle } from '../model/types';
 import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
-import { READING_PACE_MS } from '../pointer';
+import { writtenAtReadingPace } from '../pointer';
 import { handlePointer, type ViewBoxPoint } from './handle-pointer';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
@@ -124,7 +124,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     ended: () => {
       if (unspoken) describeScene(unspoken.scene, unspoken.t);
       // The lift writes the table at once: a paced write still due would only write it again.
-      cancelPacedTable();
+      writeTable.cancel();
       tableWaiting.catchUp(true);
     },
   });
@@ -426,29 +426,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const table = { panel: tableWrap, sight: tableBody, refresh: () => drawTable(tableState) };
   const tableWaiting = createWaiting([table]);
   /**
-   * During a drag, a table in sight is written at a reader's pace, not every frame: digits that
-   * change sixty times a second cannot be read, and each field written costs its layout (0.73 →
-   * 0.70 ms per move in the lone-curve embed). In between it waits, busy; the newest value is
-   * written one interval after the last, and at the lift.
+   * During a drag, a table in sight is written at a reader's pace (each field written costs its
+   * layout: 0.73 → 0.70 ms per move in the lone-curve embed). In between it waits, busy.
    */
-  let tableWrittenAt = -Infinity;
-  let tableDue = 0;
-  /** Drops the paced write that is due, if one is: whatever writes the table instead makes it needless. */
-  function cancelPacedTable() {
-    clearTimeout(tableDue);
-    tableDue = 0;
-  }
-  function showTable() {
-    cancelPacedTable();
-    tableWrittenAt = performance.now();
-    tableWaiting.show(table);
-  }
-  function showTableAtPace() {
-    const wait = READING_PACE_MS - (performance.now() - tableWrittenAt);
-    if (wait <= 0) return showTable();
-    tableWaiting.wait(table);
-    tableDue ||= window.setTimeout(showTable, wait);
-  }
+  const writeTable = writtenAtReadingPace<void>(() => tableWaiting.show(table), () => tableWaiting.wait(table));
 
   function commitField(input: HTMLInputElement, row: number, axis: number) {
     const state = ctx.getState();
@@ -515,7 +496,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   return {
     dispose: () => {
-      cancelPacedTable();
+      writeTable.cancel();
       tableWaiting.dispose();
     },
     update(model: import('../model/types').LessonModel, state: LessonState) {
@@ -529,9 +510,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawMarker(scene);
       drawHandles(scene);
       tableState = state;
-      if (!pointer.isDragging()) showTable();
-      else if (tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
-      else showTableAtPace();
+      if (pointer.isDragging() && tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
+      else writeTable(undefined, !pointer.isDragging());
       drawReadouts(scene.readouts ?? []);
       drawLegend(scene);
       const [tMin, tMax] = scene.tRange ?? [0, 1];
