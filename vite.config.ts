@@ -2,6 +2,7 @@ import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { posix } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vitest/config';
 
 /**
@@ -43,7 +44,9 @@ const woff2Only: Plugin = {
  * before the page's: the browser compiles the two at once, each on a thread of its own, where a
  * single script was compiled on one while the main thread waited. Lessons were interactive
  * 11–29 ms sooner on four pages and the same on a fifth (medians of 15 interleaved cold loads),
- * for one more request.
+ * for one more request. The pages' code reads that global when it typesets (katex-global.ts).
+ * The embed page names the script in a data attribute instead, and loads it only when one of
+ * its views typesets (embed.ts): a lone curve loads no KaTeX.
  */
 /** KaTeX's build and its hashed name, read when a page build first asks (not when Vitest loads this file). */
 let katexBuild: { source: Buffer; fileName: string } | null = null;
@@ -57,13 +60,16 @@ const katexScript: Plugin = {
   apply: 'build',
   // After classicScript (also 'post'), which turns the page's module tag into a deferred one.
   enforce: 'post',
-  config: () => ({ build: { rollupOptions: { external: ['katex'], output: { globals: { katex: 'katex' } } } } }),
+  config: () => ({ resolve: { alias: [{ find: /^katex$/, replacement: fileURLToPath(new URL('src/app/katex-global.ts', import.meta.url)) }] } }),
   generateBundle() {
     this.emitFile({ type: 'asset', ...katexAsset() });
   },
   transformIndexHtml: {
     order: 'post',
-    handler: (html) => html.replace('<script defer', `<script defer src="./${katexAsset().fileName}"></script>\n    <script defer`),
+    handler: (html) =>
+      entry === 'embed'
+        ? html.replace('<script defer', `<script defer data-katex="./${katexAsset().fileName}"`)
+        : html.replace('<script defer', `<script defer src="./${katexAsset().fileName}"></script>\n    <script defer`),
   },
 };
 

@@ -5,4 +5,5 @@ import './app/lessons';
 import './app/fonts';
 import { startEmbed } from './app/embed';
 
-startEmbed(document.getElementById('app')!);
+// The built page names KaTeX's script here (vite.config.ts); the embed loads it only if a view typesets.
+startEmbed(document.getElementById('app')!, (document.currentScript as HTMLScriptElement | null)?.dataset.katex);

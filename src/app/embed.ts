@@ -4,15 +4,18 @@
  * is checked for shape and source; anything else is ignored.
  */
 import { derivedOf } from './derived';
-import { getLesson, type LessonState } from './lesson';
+import { getLesson, type LessonDefinition, type LessonState } from './lesson';
 import type { LessonModel } from './model/types';
 import { sanitizeState } from './persist';
-import { parseRoute } from './route';
+import { parseRoute, type Route } from './route';
 import { decodeState } from './share';
 import { mountLesson, type MountedLesson } from './shell';
-import { el } from './views/registry';
+import { el, viewTypesets } from './views/registry';
 
 const PREFIX = 'spline-lab:';
+/** Opened inside a course page, not on its own. */
+const hosted = () => window.parent !== window;
+const post = (message: object) => hosted() && window.parent.postMessage(message, '*');
 const CHANGE_THROTTLE_MS = 150;
 
 type Incoming = { type: 'spline-lab:set-state'; state: unknown } | { type: 'spline-lab:get-state'; id: string | number };
@@ -25,19 +28,42 @@ function readMessage(data: unknown): Incoming | null {
   return null;
 }
 
-export function startEmbed(app: HTMLElement): void {
+/** Loads a classic script (KaTeX's, named by the page) and resolves once it has run. */
+function loadScript(src: string): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const script = document.createElement('script');
+    script.src = src;
+    script.addEventListener('load', () => resolve());
+    script.addEventListener('error', () => reject(new Error(`${src} did not load`)));
+    document.head.append(script);
+  });
+}
+
+/**
+ * Starts the embed in `app`. `katexSrc` is KaTeX's script, loaded first when one of the views
+ * typesets and no KaTeX is there yet: a lone curve (or the plots and notes) loads none.
+ */
+export function startEmbed(app: HTMLElement, katexSrc?: string): void {
   const route = parseRoute(location.hash);
   const params = new URLSearchParams(location.hash.split('?')[1] ?? '');
   const theme = params.get('theme');
   if (theme === 'transparent' || theme === 'light' || theme === 'dark') document.documentElement.dataset.theme = theme;
   document.body.classList.add('embed');
   const lesson = getLesson(route.lesson);
-  const hosted = window.parent !== window;
-  const post = (message: object) => hosted && window.parent.postMessage(message, '*');
   if (!lesson) {
     app.append(el('p', { className: 'lesson-status', text: 'This embed names no known lesson. Check the lesson id after “#/”.' }));
     return;
   }
+  const only: string[] = route.views?.length ? route.views : lesson.views;
+  const needsKatex = katexSrc !== undefined && !('katex' in window) && lesson.views.some((v) => only.includes(v) && viewTypesets(v));
+  if (!needsKatex) return mountEmbed(app, lesson, route, only);
+  loadScript(katexSrc).then(
+    () => mountEmbed(app, lesson, route, only),
+    () => app.append(el('p', { className: 'lesson-status', text: 'The typesetting script did not load, so this embed cannot show its maths. Reload the page to try again.' })),
+  );
+}
+
+function mountEmbed(app: HTMLElement, lesson: LessonDefinition, route: Route, only: string[]): void {
   const decoded = route.state ? decodeState(lesson, route.state) : null;
   let latest: { state: LessonState; model: LessonModel } | null = null;
   let changeTimer = 0;
@@ -50,10 +76,10 @@ export function startEmbed(app: HTMLElement): void {
     }, CHANGE_THROTTLE_MS);
   };
   const mounted: MountedLesson = mountLesson(app, lesson, {
-    only: route.views?.length ? route.views : lesson.views,
+    only,
     persist: false,
     // Opened on its own, the page has no one to tell: working out `derived` would be for nobody.
-    ...(hosted ? { onChange } : {}),
+    ...(hosted() ? { onChange } : {}),
     ...(decoded && 'state' in decoded ? { initial: decoded.state } : {}),
     ...(decoded && 'notice' in decoded ? { notice: decoded.notice } : {}),
   });

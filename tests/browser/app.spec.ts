@@ -22,21 +22,54 @@ test('the built site works from file:// (a course can hand it out as a folder)',
   await expect(page.locator('[data-view="coefficients"] td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
   await page.goto(`${pathToFileURL(resolve(dist, 'embed.html')).href}#/bezier?views=curve`);
   await expect(page.locator('[data-view="curve"] .handle')).toHaveCount(4);
+  // An embed that typesets loads KaTeX's script from the folder too.
+  await page.goto(`${pathToFileURL(resolve(dist, 'embed.html')).href}#/bezier?views=coefficients`);
+  await page.reload();
+  await expect(page.locator('[data-view="coefficients"] .katex').first()).toBeVisible();
 });
 
 test('KaTeX loads once, as a script of its own ahead of the page’s (the two compile side by side)', async ({ page, request, errors }) => {
   void errors;
-  for (const path of ['./#/hermite', './embed.html#/bezier?views=basis-matrix']) {
-    await page.goto(path);
-    await expect(page.locator('.katex').first()).toBeVisible();
-    const scripts = await page.evaluate(() => [...document.scripts].map((s) => ({ src: s.getAttribute('src') ?? '', defer: s.defer })));
-    expect(scripts).toHaveLength(2);
-    expect(scripts.every((s) => s.defer)).toBe(true);
-    expect(scripts[0]!.src).toMatch(/^\.\/assets\/katex-[0-9a-f]{8}\.js$/);
-    // The page's own script uses that KaTeX and carries no copy of it.
-    const own = await (await request.get(new URL(scripts[1]!.src, page.url()).href)).text();
-    expect(own).not.toContain('KaTeX parse error');
-    expect(await page.evaluate(() => typeof (window as unknown as { katex?: { render?: unknown } }).katex?.render)).toBe('function');
+  await page.goto('./#/hermite');
+  await expect(page.locator('.katex').first()).toBeVisible();
+  const scripts = await page.evaluate(() => [...document.scripts].map((s) => ({ src: s.getAttribute('src') ?? '', defer: s.defer })));
+  expect(scripts).toHaveLength(2);
+  expect(scripts.every((s) => s.defer)).toBe(true);
+  expect(scripts[0]!.src).toMatch(/^\.\/assets\/katex-[0-9a-f]{8}\.js$/);
+  // The page's own script uses that KaTeX and carries no copy of it.
+  const own = await (await request.get(new URL(scripts[1]!.src, page.url()).href)).text();
+  expect(own).not.toContain('KaTeX parse error');
+  expect(await page.evaluate(() => typeof (window as unknown as { katex?: { render?: unknown } }).katex?.render)).toBe('function');
+});
+
+test('an embed loads KaTeX when one of its views typesets, and a lone curve, plot or notes loads none', async ({ page, request, errors }) => {
+  void errors;
+  const requested: string[] = [];
+  page.on('request', (r) => requested.push(r.url().split('/').pop()!));
+  await page.goto('./embed.html#/bezier?views=basis-matrix');
+  await expect(page.locator('[data-view="basis-matrix"] .katex').first()).toBeVisible();
+  const own = await page.evaluate(() => ({ src: document.scripts[0]!.getAttribute('src')!, katex: document.scripts[0]!.dataset.katex! }));
+  expect(own.katex).toMatch(/^\.\/assets\/katex-[0-9a-f]{8}\.js$/);
+  expect(await (await request.get(new URL(own.src, page.url()).href)).text()).not.toContain('KaTeX parse error');
+  expect(requested.filter((f) => f.startsWith('katex-'))).toHaveLength(1);
+  // Every lesson's views that show no formula, alone: no KaTeX, and the views work.
+  const formulaFree: Record<string, string> = {
+    drawing: 'curve,notes', representations: 'curve,notes', degree: 'curve,per-axis,notes', lagrange: 'curve,per-axis,notes', hermite: 'curve,per-axis',
+    continuity: 'curve,notes', 'catmull-rom': 'curve,notes', bezier: 'curve,notes', bspline: 'curve,notes,per-axis', compare: 'curve,notes',
+  };
+  for (const [lesson, views] of Object.entries(formulaFree)) {
+    requested.length = 0;
+    await page.goto(`./embed.html#/${lesson}?views=${views}`);
+    await page.reload();
+    for (const view of views.split(',')) await expect(page.locator(`[data-view="${view}"]`)).toHaveCount(1);
+    // It works: the arrow keys move a point.
+    const handle = page.locator('[data-view="curve"] .handle').first();
+    const before = await handle.getAttribute('aria-valuetext');
+    await handle.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(handle).not.toHaveAttribute('aria-valuetext', before!);
+    expect(await page.evaluate(() => 'katex' in window)).toBe(false);
+    expect(requested.filter((f) => f.startsWith('katex-'))).toEqual([]);
   }
 });
 

@@ -530,4 +530,4 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   };
 }
 
-defineView('curve', 'Curve', createCurveView);
+defineView('curve', 'Curve', createCurveView, { typesets: false });

@@ -345,5 +345,5 @@ function createNotes(root: HTMLElement) {
 }
 
 defineView('blending', 'Blending functions', createBlending);
-defineView('per-axis', 'Coordinates against t', (root) => createPerAxis(root));
-defineView('notes', 'What the numbers say', (root) => createNotes(root));
+defineView('per-axis', 'Coordinates against t', (root) => createPerAxis(root), { typesets: false });
+defineView('notes', 'What the numbers say', (root) => createNotes(root), { typesets: false });

@@ -22,10 +22,16 @@ export interface ViewInstance {
 
 export type ViewFactory = (root: HTMLElement, ctx: ViewContext) => ViewInstance;
 
-const views = new Map<ViewName, { title: string; factory: ViewFactory }>();
+const views = new Map<ViewName, { title: string; factory: ViewFactory; typesets: boolean }>();
 
-export function defineView(name: ViewName, title: string, factory: ViewFactory): void {
-  views.set(name, { title, factory });
+/** `typesets: false` declares a view that never shows a formula: an embed of such views alone loads no KaTeX. */
+export function defineView(name: ViewName, title: string, factory: ViewFactory, { typesets = true } = {}): void {
+  views.set(name, { title, factory, typesets });
+}
+
+/** Whether a view may typeset a formula (an unknown one may). */
+export function viewTypesets(name: ViewName): boolean {
+  return views.get(name)?.typesets ?? true;
 }
 
 export function createView(name: ViewName, root: HTMLElement, ctx: ViewContext): ViewInstance {
