@@ -59,7 +59,11 @@ export function startEmbed(app: HTMLElement, katexSrc?: string): void {
   if (!needsKatex) return mountEmbed(app, lesson, route, only);
   loadScript(katexSrc).then(
     () => mountEmbed(app, lesson, route, only),
-    () => app.append(el('p', { className: 'lesson-status', text: 'The typesetting script did not load, so this embed cannot show its maths. Reload the page to try again.' })),
+    () => {
+      const message = 'The typesetting script did not load, so this embed cannot show its maths. Reload the page to try again.';
+      app.append(el('p', { className: 'lesson-status', text: message }));
+      post({ type: `${PREFIX}error`, message });
+    },
   );
 }
 

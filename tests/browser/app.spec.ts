@@ -73,6 +73,15 @@ test('an embed loads KaTeX when one of its views typesets, and a lone curve, plo
   }
 });
 
+test('an embed whose KaTeX script fails to load says so, instead of showing empty maths', async ({ page, errors }) => {
+  await page.route(/katex-[0-9a-f]{8}\.js$/, (route) => route.abort());
+  await page.goto('./embed.html#/hermite?views=curve,coefficients');
+  await expect(page.locator('.lesson-status')).toContainText('The typesetting script did not load');
+  await expect(page.locator('[data-view]')).toHaveCount(0);
+  // The browser's own report of the refused request is the only error.
+  expect(errors.splice(0)).toEqual([expect.stringMatching(/Failed to load resource/)]);
+});
+
 test('the stylesheet comes inside each page: no stylesheet request, none written by a script, KaTeX’s faces found from the page', async ({ page, errors }) => {
   void errors;
   const requested: string[] = [];
