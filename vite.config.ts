@@ -39,6 +39,14 @@ const woff2Only: Plugin = {
   transform: (code, id) => (KATEX_CSS.test(id) ? code.replace(WOFF_AND_TTF, '') : undefined),
 };
 
+/** KaTeX's build and its hashed name, read when a page build first asks (not when Vitest loads this file). */
+let katexBuild: { source: Buffer; fileName: string } | null = null;
+function katexAsset(): { source: Buffer; fileName: string } {
+  if (katexBuild) return katexBuild;
+  const source = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.js'));
+  return (katexBuild = { source, fileName: `assets/katex-${createHash('sha256').update(source).digest('hex').slice(0, 8)}.js` });
+}
+
 /**
  * KaTeX loads as a deferred script of its own (its published build, which sets `window.katex`),
  * before the page's: the browser compiles the two at once, each on a thread of its own, where a
@@ -48,13 +56,6 @@ const woff2Only: Plugin = {
  * The embed page names the script in a data attribute instead, and loads it only when one of
  * its views typesets (embed.ts): a lone curve loads no KaTeX.
  */
-/** KaTeX's build and its hashed name, read when a page build first asks (not when Vitest loads this file). */
-let katexBuild: { source: Buffer; fileName: string } | null = null;
-function katexAsset(): { source: Buffer; fileName: string } {
-  if (katexBuild) return katexBuild;
-  const source = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.js'));
-  return (katexBuild = { source, fileName: `assets/katex-${createHash('sha256').update(source).digest('hex').slice(0, 8)}.js` });
-}
 const katexScript: Plugin = {
   name: 'spline-lab-katex-script',
   apply: 'build',
@@ -90,10 +91,11 @@ const inlineStylesheet: Plugin = {
     handler: (html, { bundle }) =>
       html.replace(/<link rel="stylesheet"[^>]*href="\.\/([^"]+\.css)"[^>]*>/g, (link, fileName: string) => {
         const asset = bundle?.[fileName];
-        if (asset?.type !== 'asset' || String(asset.source).includes('</style')) return link;
+        const source = asset?.type === 'asset' ? String(asset.source) : '';
+        if (!source || source.includes('</style')) return link;
         delete bundle![fileName];
         const folder = posix.dirname(fileName);
-        const css = String(asset.source).replace(/url\((?!data:)(["']?)([^)"']+)\1\)/g, (_, quote: string, url: string) => `url(${quote}./${posix.join(folder, url)}${quote})`);
+        const css = source.replace(/url\((?!data:)(["']?)([^)"']+)\1\)/g, (_, quote: string, url: string) => `url(${quote}./${posix.join(folder, url)}${quote})`);
         return `<style>${css}</style>`;
       }),
   },

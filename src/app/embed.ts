@@ -9,7 +9,7 @@ import type { LessonModel } from './model/types';
 import { sanitizeState } from './persist';
 import { parseRoute, type Route } from './route';
 import { decodeState } from './share';
-import { mountLesson, type MountedLesson } from './shell';
+import { mountLesson, viewsShown, type MountedLesson } from './shell';
 import { el, viewTypesets } from './views/registry';
 
 const PREFIX = 'spline-lab:';
@@ -55,7 +55,7 @@ export function startEmbed(app: HTMLElement, katexSrc?: string): void {
     return;
   }
   const only: string[] = route.views?.length ? route.views : lesson.views;
-  const needsKatex = katexSrc !== undefined && !('katex' in window) && lesson.views.some((v) => only.includes(v) && viewTypesets(v));
+  const needsKatex = katexSrc !== undefined && !('katex' in window) && viewsShown(lesson, only).some(viewTypesets);
   if (!needsKatex) return mountEmbed(app, lesson, route, only);
   loadScript(katexSrc).then(
     () => mountEmbed(app, lesson, route, only),

@@ -125,6 +125,11 @@ function controlElement(control: Control, store: Store<LessonState>, lesson: Les
   }
 }
 
+/** The views a lesson shows: all of them, or those of `only` it has, in the lesson's order. */
+export function viewsShown(lesson: LessonDefinition, only?: readonly string[]): ViewName[] {
+  return only ? lesson.views.filter((v) => only.includes(v)) : lesson.views;
+}
+
 /** Mounts one lesson with the views it names (all of them, or the `only` subset for embeds). */
 export interface MountOptions {
   /** Only these views, no idea panel or lesson chrome (embeds). */
@@ -182,7 +187,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     },
     reportInvalid,
   };
-  const names = options.only ? lesson.views.filter((v) => options.only!.includes(v)) : lesson.views;
+  const names = viewsShown(lesson, options.only);
   const views: { panel: HTMLElement; name: ViewName; view: ViewInstance }[] = names.map((name) => {
     const panel = el('div');
     grid.append(panel);
