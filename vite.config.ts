@@ -2,14 +2,15 @@ import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { posix } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import katex from 'katex';
 import { defineConfig, type Plugin } from 'vitest/config';
+import { KATEX_OPTIONS } from './src/app/katex-options.ts';
 
 /**
  * Three builds into one dist/ (see the "build" script):
- * - the app (index.html) and the embed page (embed.html), each as one classic script after
- *   KaTeX's (katexScript): ES modules do not load from file://, and a course may hand the
- *   site out as a folder;
+ * - the app (index.html) and the embed page (embed.html), each as one classic script that
+ *   loads KaTeX's when it needs it (katexScript): ES modules do not load from file://, and a
+ *   course may hand the site out as a folder;
  * - the <spline-lab> custom element as one ES module with a stable name, spline-lab.js.
  * A relative base lets all of it run from any sub-folder of a course server or static host.
  */
@@ -48,29 +49,47 @@ function katexAsset(): { source: Buffer; fileName: string } {
 }
 
 /**
- * KaTeX loads as a deferred script of its own (its published build, which sets `window.katex`),
- * before the page's: the browser compiles the two at once, each on a thread of its own, where a
- * single script was compiled on one while the main thread waited. Lessons were interactive
- * 11–29 ms sooner on four pages and the same on a fifth (medians of 15 interleaved cold loads),
- * for one more request. The pages' code reads that global when it typesets (katex-global.ts).
- * The embed page names the script in a data attribute instead, and loads it only when one of
- * its views typesets (embed.ts): a lone curve loads no KaTeX.
+ * Both pages name KaTeX's script (its published build, which sets `window.katex`) in their
+ * script's data-katex attribute and load it when a formula needs it (katex-source.ts): the
+ * lessons' page after its first screen, which comes typeset with the page (prerenderedFormulas);
+ * the embed page before it mounts, when one of its views typesets (a lone curve loads none).
  */
 const katexScript: Plugin = {
   name: 'spline-lab-katex-script',
   apply: 'build',
   // After classicScript (also 'post'), which turns the page's module tag into a deferred one.
   enforce: 'post',
-  config: () => ({ resolve: { alias: [{ find: /^katex$/, replacement: fileURLToPath(new URL('src/app/katex-global.ts', import.meta.url)) }] } }),
   generateBundle() {
     this.emitFile({ type: 'asset', ...katexAsset() });
   },
   transformIndexHtml: {
     order: 'post',
-    handler: (html) =>
-      entry === 'embed'
-        ? html.replace('<script defer', `<script defer data-katex="./${katexAsset().fileName}"`)
-        : html.replace('<script defer', `<script defer src="./${katexAsset().fileName}"></script>\n    <script defer`),
+    handler: (html) => html.replace('<script defer', `<script defer data-katex="./${katexAsset().fileName}"`),
+  },
+};
+
+/**
+ * KaTeX's HTML for the formulas on each lesson's first screen (first-screen-formulas.json,
+ * written by `npm run formulas`), in the lessons' page as one JSON block per lesson
+ * (prerendered.ts). The page shows its first screen typeset without running KaTeX, and KaTeX's
+ * script is off the way to it: interactive 43–86 ms sooner on seven pages (medians of 15
+ * interleaved cold loads), for 10 KB gzip more in the page. A file per lesson, fetched once the
+ * page's script had run, saved less than its round trip cost (−39 to +9 ms). A JSON block is
+ * never run, so the CSP's script-src does not apply to it.
+ */
+const FIRST_SCREEN_FORMULAS = 'src/app/lessons/first-screen-formulas.json';
+const prerenderedFormulas: Plugin = {
+  name: 'spline-lab-prerendered-formulas',
+  apply: 'build',
+  transformIndexHtml: () => {
+    const firstScreens = JSON.parse(readFileSync(FIRST_SCREEN_FORMULAS, 'utf8')) as Record<string, [tex: string, display: boolean][]>;
+    return Object.entries(firstScreens).map(([lesson, formulas]) => ({
+      tag: 'script',
+      attrs: { type: 'application/json', 'data-formulas-of': lesson },
+      // Written \u003c (the same JSON), a "<" cannot end the block early or open a comment in it.
+      children: JSON.stringify(formulas.map(([tex, display]) => [tex, display, katex.renderToString(tex, { ...KATEX_OPTIONS, displayMode: display, output: 'html' })])).replace(/<(?=\/script|!--)/gi, '\\u003c'),
+      injectTo: 'body' as const,
+    }));
   },
 };
 
@@ -102,7 +121,7 @@ const inlineStylesheet: Plugin = {
 };
 
 const page = (input: string) => ({
-  plugins: [woff2Only, classicScript, katexScript, inlineStylesheet],
+  plugins: [woff2Only, classicScript, katexScript, ...(entry === 'app' ? [prerenderedFormulas] : []), inlineStylesheet],
   build: {
     target: 'es2022',
     emptyOutDir: entry === 'app',

@@ -3,13 +3,18 @@
  * static course sites. Everything renders inside a shadow root, so the host page's CSS cannot
  * reach in (and ours cannot leak out).
  */
+import katex from 'katex';
 import katexCss from 'katex/dist/katex.min.css?inline';
 import appCss from './styles.css?inline';
 import './app/views';
 import './app/lessons';
 import './app/fonts';
+import { provideKatex } from './app/katex-source';
 import { getLesson } from './app/lesson';
 import { mountLesson, type MountedLesson } from './app/shell';
+
+// The element's bundle carries KaTeX itself.
+provideKatex(katex);
 
 const FONT_FACE = /@font-face\s*{[^}]*}/g;
 /** The app's :root rules (palette, fonts) apply to the element itself inside its shadow tree. */

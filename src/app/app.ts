@@ -2,15 +2,18 @@
  * The app around the lessons: the hash route, table of contents, previous/next, shareable
  * links, and presentation mode with its speaker-notes window.
  */
+import { loadKatex, useKatexScript } from './katex-source';
 import { allLessons, getLesson, lessonSteps, type LessonDefinition } from './lesson';
 import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
 import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
 import { isOwnUrlState, rememberUrlState } from './persist';
+import { usePrerenderedOf } from './prerendered';
 import { writtenAfterLift } from './pointer';
 import { decodeState, encodeState } from './share';
 import { mountLesson, toc, type MountedLesson } from './shell';
 import { EXERCISES_ROUTE } from './exercises/registry';
 import { mountExercises } from './exercises/ui';
+import { afterNextFrame } from './tasks';
 import { el } from './views/registry';
 
 const SPEAKER_NOTES = 'speaker-notes';
@@ -84,7 +87,9 @@ function openEmbedDialog(lesson: LessonDefinition, view: MountedLesson): void {
   dialog.showModal();
 }
 
-export function startApp(app: HTMLElement): void {
+/** `katexSrc` is KaTeX's script, which the page names (vite.config.ts): it loads after the first screen is shown. */
+export function startApp(app: HTMLElement, katexSrc?: string): void {
+  useKatexScript(katexSrc);
   const header = el('header', { className: 'topbar' });
   const main = el('main', { attrs: { id: 'main', tabindex: '-1' } });
   app.append(header, main);
@@ -202,6 +207,7 @@ export function startApp(app: HTMLElement): void {
     document.title = `${lesson.title} — Spline Lab`;
     // Our own last link (a reload) yields to the saved state, which may be newer; a foreign link wins.
     const decoded = r.state && !isOwnUrlState(lesson.id, r.state) ? decodeState(lesson, r.state) : null;
+    usePrerenderedOf(lesson.id);
     const view = mountLesson(main, lesson, {
       ...(decoded && 'state' in decoded ? { initial: decoded.state } : {}),
       ...(decoded && 'notice' in decoded ? { notice: decoded.notice } : {}),
@@ -278,4 +284,8 @@ export function startApp(app: HTMLElement): void {
   });
   window.addEventListener('hashchange', route);
   route();
+  // The first screen's formulas came with the page (prerendered.ts): KaTeX is for the rest.
+  afterNextFrame(() =>
+    loadKatex().catch(() => main.prepend(el('p', { className: 'lesson-status', attrs: { role: 'alert' }, text: 'The typesetting script did not load, so formulas that change cannot be shown. Reload the page to try again.' }))),
+  );
 }

@@ -4,6 +4,7 @@
  * is checked for shape and source; anything else is ignored.
  */
 import { derivedOf } from './derived';
+import { katexNow, loadKatex, useKatexScript } from './katex-source';
 import { getLesson, type LessonDefinition, type LessonState } from './lesson';
 import type { LessonModel } from './model/types';
 import { sanitizeState } from './persist';
@@ -28,17 +29,6 @@ function readMessage(data: unknown): Incoming | null {
   return null;
 }
 
-/** Loads a classic script (KaTeX's, named by the page) and resolves once it has run. */
-function loadScript(src: string): Promise<void> {
-  return new Promise((resolve, reject) => {
-    const script = document.createElement('script');
-    script.src = src;
-    script.addEventListener('load', () => resolve());
-    script.addEventListener('error', () => reject(new Error(`${src} did not load`)));
-    document.head.append(script);
-  });
-}
-
 /**
  * Starts the embed in `app`. `katexSrc` is KaTeX's script, loaded first when one of the views
  * typesets and no KaTeX is there yet: a lone curve (or the plots and notes) loads none.
@@ -55,9 +45,10 @@ export function startEmbed(app: HTMLElement, katexSrc?: string): void {
     return;
   }
   const only: string[] = route.views?.length ? route.views : lesson.views;
-  const needsKatex = katexSrc !== undefined && !('katex' in window) && viewsShown(lesson, only).some(viewTypesets);
+  useKatexScript(katexSrc);
+  const needsKatex = katexSrc !== undefined && !katexNow() && viewsShown(lesson, only).some(viewTypesets);
   if (!needsKatex) return mountEmbed(app, lesson, route, only);
-  loadScript(katexSrc).then(
+  loadKatex().then(
     () => mountEmbed(app, lesson, route, only),
     () => {
       const message = 'The typesetting script did not load, so this embed cannot show its maths. Reload the page to try again.';

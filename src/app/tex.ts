@@ -1,6 +1,8 @@
-import katex from 'katex';
+import { KATEX_OPTIONS as OPTIONS } from './katex-options';
+import { katexNow, loadKatex } from './katex-source';
 import { emsOf, fitEntry, setEntry, setNumber } from './live-numbers';
 import { isPointerDown, onPointerLift } from './pointer';
+import { prerenderedHtml } from './prerendered';
 import { whenQuiet } from './quiet';
 import { afterNextFrame, inNextTask } from './tasks';
 
@@ -175,13 +177,6 @@ function signSpans(el: HTMLElement, signs: readonly string[]): HTMLElement[] | n
   return spans.length === signs.length && spans.every((s, i) => s.textContent === SIGN_OUTPUT[signs[i]!]) ? spans : null;
 }
 
-const OPTIONS = {
-  throwOnError: false,
-  // Only our own \htmlClass / \htmlData are trusted: they tie matrix columns to colours and mark values.
-  trust: (context: { command: string }) => context.command === '\\htmlClass' || context.command === '\\htmlData',
-  strict: 'ignore',
-} as const;
-
 /** The spans of a value's numbers inside its output, in the value's order (a fraction's denominator comes first in the DOM). */
 function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
   const leaves = [...wrapper.querySelectorAll<HTMLElement>('span')].filter((s) => s.childElementCount === 0 && /^\d/.test(s.textContent ?? ''));
@@ -192,13 +187,18 @@ function digitSpans(wrapper: HTMLElement, value: Value): HTMLElement[] | null {
   return found.map((f) => f[0]!);
 }
 
-function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
+/** Typesets `el` afresh: from the build's HTML if it made this formula, else with KaTeX; false if KaTeX is not here yet. */
+function typesetAfresh(el: HTMLElement, tex: string, display: boolean): boolean {
+  const { shape, values, signs, marked } = valuesOf(tex);
+  const html = prerenderedHtml(marked, display);
+  const katex = katexNow();
+  if (html === undefined && !katex) return false;
   const last = typeset.get(el);
   if (!last) watchSight(el);
   else if (isPointerDown()) keep(el, last);
   el.dataset.tex = tex;
-  const { shape, values, signs, marked } = valuesOf(tex);
-  katex.render(marked, el, { ...OPTIONS, displayMode: display, output: 'html' });
+  if (html === undefined) katex!.render(marked, el, { ...OPTIONS, displayMode: display, output: 'html' });
+  else el.innerHTML = html;
   const wrappers = el.querySelectorAll<HTMLElement>('.katex-html [data-n]');
   let slots: Slot[] | null = wrappers.length === values.length ? [] : null;
   wrappers.forEach((wrapper) => {
@@ -211,6 +211,7 @@ function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
   el.setAttribute('aria-busy', 'true');
   staleMathML.add(el);
   scheduleSettle();
+  return true;
 }
 
 /**
@@ -220,12 +221,12 @@ function typesetAfresh(el: HTMLElement, tex: string, display: boolean): void {
 const entryTypeset = new Map<string, readonly Element[]>();
 const ENTRIES_KEPT = 500;
 
-/** A matrix entry typeset alone: its nodes, to stand in the entry's place. */
+/** A matrix entry typeset alone (KaTeX is here: see `alone`): its nodes, to stand in the entry's place. */
 function entryNodes(value: Value): Element[] {
   let nodes = entryTypeset.get(value.tex);
   if (!nodes) {
     const scratch = document.createElement('span');
-    katex.render(value.tex, scratch, { ...OPTIONS, displayMode: false, output: 'html' });
+    katexNow()!.render(value.tex, scratch, { ...OPTIONS, displayMode: false, output: 'html' });
     nodes = [...scratch.querySelectorAll('.katex-html > .katex-base > *, .katex-html > *:not(.katex-base)')].filter((n) => !n.classList.contains('katex-strut') && !n.classList.contains('katex-base'));
     if (entryTypeset.size >= ENTRIES_KEPT) entryTypeset.clear();
     entryTypeset.set(value.tex, nodes);
@@ -243,7 +244,8 @@ type Change = { value: Value; old: Value; slot: Slot };
 const changesTo = (last: Typeset, values: Value[]): Change[] =>
   values.map((value, n) => ({ value, old: last.values[n]!, slot: last.slots![n]! })).filter(({ value, old }) => value.tex !== old.tex);
 const digitsOnly = ({ value, old, slot }: Change) => value.form === old.form && value.negative === old.negative && slot.digits !== null;
-const alone = ({ value, old }: Change) => old.entry && value.form !== 'frac' && old.form !== 'frac';
+// Typesetting an entry alone needs KaTeX, which loads after the first screen.
+const alone = ({ value, old }: Change) => old.entry && value.form !== 'frac' && old.form !== 'frac' && katexNow() !== undefined;
 
 /** Whether `last`, of the same shape, can be patched to show `next`: it has its value slots, and every value and sign that changes can be. */
 function canPatch(last: Typeset, next: Parsed): boolean {
@@ -282,6 +284,8 @@ function patch(last: Typeset, values: Value[]): void {
 /** Builds the MathML of formulas patched or typeset afresh (screen readers read it, and no one sees it), SLICE_MS of them per task. */
 function settle(): void {
   if (isPointerDown()) return;
+  const katex = katexNow();
+  if (!katex) return afterKatex(scheduleSettle);
   const until = performance.now() + SLICE_MS;
   for (const el of staleMathML) {
     if (performance.now() >= until) {
@@ -312,6 +316,23 @@ function settle(): void {
 }
 
 const scheduleSettle = whenQuiet(SETTLE_MS, settle);
+
+/** Runs `run` once KaTeX is here, loading it if need be (a failure is the page's to report). */
+function afterKatex(run: () => void): void {
+  loadKatex().then(run, () => undefined);
+}
+
+/** Formulas wait, queued, for KaTeX: the drain stops until it is here. */
+let awaitingKatex = false;
+function waitForKatex(el: HTMLElement, tex: string, display: boolean): void {
+  queue(el, tex, display);
+  if (awaitingKatex) return;
+  awaitingKatex = true;
+  afterKatex(() => {
+    awaitingKatex = false;
+    if (!drainDue) drain();
+  });
+}
 
 let beforeFirst: (() => void) | null = null;
 /** Runs `prepare` once, just before the first formula is typeset (app/fonts.ts registers its faces so). */
@@ -401,12 +422,14 @@ function drain(): void {
   drainDue = false;
   if (isPointerDown()) return;
   const until = performance.now() + SLICE_MS;
+  let sliced = false;
   for (const el of [...queued.keys()]) {
     const waiting = postponed.get(el);
     if (waiting) renderTeX(el, waiting.tex, waiting.display);
-    if (performance.now() >= until) break;
+    if ((sliced = performance.now() >= until)) break;
   }
-  if (queued.size) {
+  // What is left waits for KaTeX, unless the slice ran out first.
+  if (queued.size && (sliced || !awaitingKatex)) {
     drainDue = true;
     inNextTask(drain);
   }
@@ -548,7 +571,7 @@ export function renderTeX(el: HTMLElement, tex: string, display = true): void {
     beforeFirst = null;
     prepare();
   }
-  typesetAfresh(el, tex, display);
+  if (!typesetAfresh(el, tex, display)) waitForKatex(el, tex, display);
 }
 
 /** Wraps TeX so its colour and hover highlight follow geometry entry `index`. */

@@ -28,20 +28,6 @@ test('the built site works from file:// (a course can hand it out as a folder)',
   await expect(page.locator('[data-view="coefficients"] .katex').first()).toBeVisible();
 });
 
-test('KaTeX loads once, as a script of its own ahead of the page’s (the two compile side by side)', async ({ page, request, errors }) => {
-  void errors;
-  await page.goto('./#/hermite');
-  await expect(page.locator('.katex').first()).toBeVisible();
-  const scripts = await page.evaluate(() => [...document.scripts].map((s) => ({ src: s.getAttribute('src') ?? '', defer: s.defer })));
-  expect(scripts).toHaveLength(2);
-  expect(scripts.every((s) => s.defer)).toBe(true);
-  expect(scripts[0]!.src).toMatch(/^\.\/assets\/katex-[0-9a-f]{8}\.js$/);
-  // The page's own script uses that KaTeX and carries no copy of it.
-  const own = await (await request.get(new URL(scripts[1]!.src, page.url()).href)).text();
-  expect(own).not.toContain('KaTeX parse error');
-  expect(await page.evaluate(() => typeof (window as unknown as { katex?: { render?: unknown } }).katex?.render)).toBe('function');
-});
-
 test('an embed loads KaTeX when one of its views typesets, and a lone curve, plot or notes loads none', async ({ page, request, errors }) => {
   void errors;
   const requested: string[] = [];

@@ -64,6 +64,23 @@ export async function firstFrame(page: Page, id: string): Promise<FirstFramePane
   return page.waitForFunction(() => (window as unknown as { firstFrame?: unknown }).firstFrame).then((h) => h.jsonValue() as Promise<FirstFramePanel[]>);
 }
 
+/**
+ * Typeset markup as the DOM holds it, for comparing: style attributes as the browser writes
+ * them, no empty class attribute and no xmlns on an <svg> (the HTML parser puts it in the SVG
+ * namespace either way). KaTeX's render and its HTML string (which the page carries for first
+ * screens) differ only in those. Runs in the page: `page.evaluate(katexMarkup, html)`.
+ */
+export function katexMarkup(html: string): string {
+  const scratch = document.createElement('template');
+  scratch.innerHTML = html;
+  for (const e of scratch.content.querySelectorAll<HTMLElement>('*')) {
+    if (e.getAttribute('class') === '') e.removeAttribute('class');
+    if (e.hasAttribute('style')) e.setAttribute('style', e.style.cssText);
+    if (e.localName === 'svg') e.removeAttribute('xmlns');
+  }
+  return scratch.innerHTML;
+}
+
 /** The exact coefficient strings the coefficients view shows, per axis: { x: [a,b,c,d], … }. */
 export async function shownCoefficients(page: Page): Promise<Record<string, string[]>> {
   return page.locator('[data-view="coefficients"] td[data-axis]').evaluateAll((cells) => {

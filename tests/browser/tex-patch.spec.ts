@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { expect, lendFaceHelpers, openLesson, pressHandle, tableText, test, type FaceHelpers } from './fixtures';
+import { expect, katexMarkup, lendFaceHelpers, openLesson, pressHandle, tableText, test, type FaceHelpers } from './fixtures';
 
 /**
  * Formulas whose numbers change are patched in place (src/app/tex.ts) rather than typeset
@@ -69,7 +69,7 @@ test.describe('patched formulas', () => {
     await page.waitForFunction(() => !document.querySelector('[data-view][aria-busy]'));
     const fresh = await block.locator('.katex-html').evaluate((node) => ({ kept: Boolean((node as HTMLElement & { kept?: boolean }).kept), html: node.innerHTML }));
     expect(fresh.kept).toBe(false);
-    expect(patched.html).toBe(fresh.html);
+    expect(await page.evaluate(katexMarkup, patched.html)).toBe(await page.evaluate(katexMarkup, fresh.html));
   });
 
   test('a drag typesets at most one formula afresh per frame, and every formula is current once the pointer lifts', async ({ page, errors }) => {
