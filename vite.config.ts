@@ -78,6 +78,16 @@ const katexScript: Plugin = {
  * never run, so the CSP's script-src does not apply to it.
  */
 const FIRST_SCREEN_FORMULAS = 'src/app/lessons/first-screen-formulas.json';
+
+/** A lesson's block: [TeX, display, KaTeX's HTML] for each of its formulas, as JSON. */
+function formulaBlock(formulas: [tex: string, display: boolean][]): string {
+  const json = JSON.stringify(formulas.map(([tex, display]) => [tex, display, katex.renderToString(tex, { ...KATEX_OPTIONS, displayMode: display, output: 'html' })]));
+  // Written \u003c (the same JSON), a "<" cannot end the block early or open a comment in it;
+  // written \uXXXX, KaTeX's few non-ASCII characters leave the page on the decoder's ASCII path
+  // (Hermite and Bézier at 1920×1080: 13 ms sooner, medians of 31 interleaved cold loads).
+  return json.replace(/<(?=\/script|!--)/gi, '\\u003c').replace(/[\u0080-\uffff]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
+}
+
 const prerenderedFormulas: Plugin = {
   name: 'spline-lab-prerendered-formulas',
   apply: 'build',
@@ -86,10 +96,7 @@ const prerenderedFormulas: Plugin = {
     return Object.entries(firstScreens).map(([lesson, formulas]) => ({
       tag: 'script',
       attrs: { type: 'application/json', 'data-formulas-of': lesson },
-      // Written \u003c (the same JSON), a "<" cannot end the block early or open a comment in it;
-      // written \uXXXX, KaTeX's few non-ASCII characters leave the page on the decoder's ASCII path
-      // (Hermite and Bézier at 1920×1080: 13 ms sooner, medians of 31 interleaved cold loads).
-      children: JSON.stringify(formulas.map(([tex, display]) => [tex, display, katex.renderToString(tex, { ...KATEX_OPTIONS, displayMode: display, output: 'html' })])).replace(/<(?=\/script|!--)/gi, '\\u003c').replace(/[\u0080-\uffff]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`),
+      children: formulaBlock(formulas),
       injectTo: 'body' as const,
     }));
   },

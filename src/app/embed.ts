@@ -46,7 +46,7 @@ export function startEmbed(app: HTMLElement, katexSrc?: string): void {
   }
   const only: string[] = route.views?.length ? route.views : lesson.views;
   useKatexScript(katexSrc);
-  const needsKatex = katexSrc !== undefined && !katexNow() && viewsShown(lesson, only).some(viewTypesets);
+  const needsKatex = !katexNow() && viewsShown(lesson, only).some(viewTypesets);
   if (!needsKatex) return mountEmbed(app, lesson, route, only);
   loadKatex().then(
     () => mountEmbed(app, lesson, route, only),

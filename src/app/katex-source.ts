@@ -22,9 +22,12 @@ export function provideKatex(katex: KatexRender): void {
   provided = katex;
 }
 
-/** The page's KaTeX script (its data-katex attribute), loaded by `loadKatex`. */
+/**
+ * The page's KaTeX script (its data-katex attribute, which the build writes), loaded by
+ * `loadKatex`. The dev server's pages name none: there it is KaTeX's build in node_modules.
+ */
 export function useKatexScript(src: string | undefined): void {
-  scriptSrc = src;
+  scriptSrc = src ?? (import.meta.env.DEV ? '/node_modules/katex/dist/katex.min.js' : undefined);
 }
 
 /**

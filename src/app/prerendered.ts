@@ -21,7 +21,7 @@ export function prerenderedHtml(tex: string, display: boolean): string | undefin
 
 /** Takes in the page's prerendered formulas of `lesson`, once; a page without them has KaTeX typeset everything. */
 export function usePrerenderedOf(lesson: string): void {
-  if (taken.has(lesson) || typeof document === 'undefined') return;
+  if (taken.has(lesson)) return;
   taken.add(lesson);
   const block = [...document.querySelectorAll<HTMLScriptElement>('script[data-formulas-of]')].find((s) => s.dataset.formulasOf === lesson);
   try {
