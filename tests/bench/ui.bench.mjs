@@ -7,7 +7,7 @@
 // 0 unless something crashed, and `npm test` never runs it. Method: tests/bench/README.md.
 //
 // Env: DIST (build folder; default a temporary one, removed afterwards), PORT (default: any
-// free port), ROUNDS (measured drags per page, default 3), LOADS (cold loads per page, default 3),
+// free port), ROUNDS (measured drags per page, default 3), LOADS (cold loads per page, default 7),
 // ONLY (comma-separated page names).
 import { chromium } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
@@ -29,8 +29,9 @@ const report = [];
 
 const MOVES = 200;
 const WARMUP_MOVES = 40;
-// Cold loads vary by ±100 ms from one to the next on this machine: LOADS=7 for figures to compare.
-const LOADS = Math.max(1, Number(process.env.LOADS ?? 3));
+// Cold loads vary by ±100 ms from one to the next on this machine, and the median of 3 moved by
+// ±50 ms from run to run (the same build's Catmull-Rom at 1920×1080: 289 and 330 ms): 7 by default.
+const LOADS = Math.max(1, Number(process.env.LOADS ?? 7));
 const DROPPED_FRAME_MS = 20;
 
 /** The reference: the Primer's cubic Bézier sketch, measured the same way. */
