@@ -2,7 +2,6 @@ import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { posix } from 'node:path';
-import katex from 'katex';
 import { defineConfig, type Plugin } from 'vitest/config';
 import { KATEX_OPTIONS } from './src/app/katex-options.ts';
 
@@ -80,7 +79,7 @@ const katexScript: Plugin = {
 const FIRST_SCREEN_FORMULAS = 'src/app/lessons/first-screen-formulas.json';
 
 /** A lesson's block: [TeX, display, KaTeX's HTML] for each of its formulas, as JSON. */
-function formulaBlock(formulas: [tex: string, display: boolean][]): string {
+function formulaBlock(katex: typeof import('katex').default, formulas: [tex: string, display: boolean][]): string {
   const json = JSON.stringify(formulas.map(([tex, display]) => [tex, display, katex.renderToString(tex, { ...KATEX_OPTIONS, displayMode: display, output: 'html' })]));
   // Written \u003c (the same JSON), a "<" cannot end the block early or open a comment in it;
   // written \uXXXX, KaTeX's few non-ASCII characters leave the page on the decoder's ASCII path
@@ -91,12 +90,14 @@ function formulaBlock(formulas: [tex: string, display: boolean][]): string {
 const prerenderedFormulas: Plugin = {
   name: 'spline-lab-prerendered-formulas',
   apply: 'build',
-  transformIndexHtml: () => {
+  // KaTeX is imported when a page is built, not when Vitest loads this file (as katexAsset reads its build).
+  transformIndexHtml: async () => {
+    const { default: katex } = await import('katex');
     const firstScreens = JSON.parse(readFileSync(FIRST_SCREEN_FORMULAS, 'utf8')) as Record<string, [tex: string, display: boolean][]>;
     return Object.entries(firstScreens).map(([lesson, formulas]) => ({
       tag: 'script',
       attrs: { type: 'application/json', 'data-formulas-of': lesson },
-      children: formulaBlock(formulas),
+      children: formulaBlock(katex, formulas),
       injectTo: 'body' as const,
     }));
   },
