@@ -105,7 +105,8 @@ export function setAttrs(node: Element, attrs: Record<string, string | number>):
 export function trackScreenScale(plot: SVGSVGElement, viewBoxWidth: number): void {
   new ResizeObserver(([entry]) => {
     const width = entry?.contentRect.width ?? 0;
-    if (width > 0) plot.style.setProperty('--svg-px', Math.max(1, viewBoxWidth / width).toFixed(3));
+    // Rounded up: rounded to nearest, a 24-unit target came out at 23.99 px on a 390 px phone.
+    if (width > 0) plot.style.setProperty('--svg-px', (Math.ceil(Math.max(1, viewBoxWidth / width) * 1000) / 1000).toFixed(3));
   }).observe(plot);
 }
 
