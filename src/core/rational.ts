@@ -112,6 +112,18 @@ export function commonDenominator(values: readonly Rational[]): bigint {
   return values.reduce((l, v) => (l / gcd(l, v.den)) * v.den, 1n);
 }
 
+/**
+ * The largest positive rational that divides each value a whole number of times: 1/6 for
+ * (1/6, 2/3, 1/6), 1/2 for (−1/2, 0, 1/2), 3 for (−3, 3); 1 when every value is zero.
+ */
+export function greatestCommonFactor(values: readonly Rational[]): Rational {
+  const nonzero = values.filter((v) => v.num !== 0n);
+  if (nonzero.length === 0) return ONE;
+  const den = commonDenominator(nonzero);
+  const num = nonzero.reduce((g, v) => gcd(g, (v.num < 0n ? -v.num : v.num) * (den / v.den)), 0n);
+  return Rational.of(num, den);
+}
+
 export const ZERO = Rational.of(0n);
 export const ONE = Rational.of(1n);
 

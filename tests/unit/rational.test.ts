@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { Rational, nearestSimpleFraction, rescalePoly, evalPoly, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
+import { Rational, greatestCommonFactor, nearestSimpleFraction, rescalePoly, evalPoly, addPoly, derivativePoly, evalPolyExact, mulPoly, polyToTeX, polyToText, rational, exactPoly, determinant, exactMatrix, inverse, matMul, identity, gaussJordan } from '../../src/core';
 
 fc.configureGlobal({ seed: 20261214, numRuns: 200 });
 
@@ -33,6 +33,25 @@ describe('rationals', () => {
     );
     expect(nearestSimpleFraction(Math.PI)).toBeNull();
     expect(nearestSimpleFraction(0.1 + 0.2)?.toString()).toBe('3/10');
+  });
+
+  it('the greatest common factor leaves whole numbers with no common divisor', () => {
+    fc.assert(
+      fc.property(fc.array(q, { minLength: 1, maxLength: 6 }), (values) => {
+        const f = greatestCommonFactor(values);
+        expect(f.num > 0n).toBe(true);
+        const scaled = values.map((v) => v.div(f));
+        for (const x of scaled) expect(x.den).toBe(1n);
+        const whole = scaled.map((x) => (x.num < 0n ? -x.num : x.num)).filter((n) => n !== 0n);
+        // Largest: no prime of the whole numbers' gcd is left over (gcd of the scaled values is 1).
+        const g = whole.reduce((a, b) => { while (b) [a, b] = [b, a % b]; return a; }, 0n);
+        expect(whole.length === 0 ? f.equals(Rational.of(1n)) : g === 1n).toBe(true);
+      }),
+    );
+    expect(greatestCommonFactor(['1/6', '2/3', '1/6', '0'].map(rational)).toString()).toBe('1/6');
+    expect(greatestCommonFactor(['-1/2', '0', '1/2', '0'].map(rational)).toString()).toBe('1/2');
+    expect(greatestCommonFactor(['-3', '3'].map(rational)).toString()).toBe('3');
+    expect(greatestCommonFactor(['0', '0'].map(rational)).toString()).toBe('1');
   });
 
   it('round-trips through its string', () => {

@@ -19,6 +19,7 @@ import {
   type Rational,
   type RationalLike,
   cubicFamily,
+  greatestCommonFactor,
 } from '../../core';
 import { AXIS_NAMES, formatExact } from '../format';
 import { lazy } from './lazy';
@@ -97,6 +98,10 @@ function invariantSystem(kind: CubicKind, tension: RationalLike): Omit<SystemMod
     basisScaled: system.basis.map((row) => row.map((x) => x.div(factor).toString())),
     geometryMapFactor: mapFactor.toString(),
     geometryMapScaled: system.geometryMap.map((row) => row.map((x) => x.div(mapFactor).toString())),
+    geometryRows: system.geometryMap.map((row) => {
+      const f = greatestCommonFactor(row);
+      return { factor: f.toString(), scaled: row.map((x) => x.div(f).toString()) };
+    }),
     derivation,
   };
   systemParts.set(key, parts);
