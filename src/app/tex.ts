@@ -579,6 +579,15 @@ export function geometryTeX(index: number, tex: string): string {
   return `\\htmlClass{g${index}}{${tex}}`;
 }
 
+/**
+ * A list of formulas, "a = 1,\; b = 2", that a narrow screen breaks only between items, never
+ * after an "=" inside one: each item is a group, with an \allowbreak after its comma. TeX that
+ * starts an environment is returned as it is.
+ */
+export function breakableList(tex: string): string {
+  return tex.startsWith('\\begin') ? tex : `{${tex.replace(/,\\(;|quad|qquad)/g, '},\\allowbreak\\$1{')}}`;
+}
+
 /** A short TeX label (p_{i-1}, B_{0,3}, P'(0)) in words a screen reader says well: "p sub i-1". */
 export function texLabelText(tex: string): string {
   return tex.replace(/_\{([^}]*)\}|_(\w)/g, (_, group: string | undefined, single: string | undefined) => ` sub ${group ?? single}`).replace(/[{}]/g, '');

@@ -154,16 +154,18 @@ for (const colorScheme of SCHEMES) {
     test('maths too wide for a phone can be scrolled from the keyboard, and the tab stop goes when it fits', async ({ page, errors }) => {
       void errors;
       await page.setViewportSize(SIZES.phone);
-      await openLesson(page, 'hermite');
-      const matrix = page.locator('[data-view="basis-matrix"] > .tex');
-      expect(await matrix.evaluate((n) => n.scrollWidth > n.clientWidth)).toBe(true);
-      await expect(matrix).toHaveAttribute('tabindex', '0');
-      await matrix.focus();
+      await openLesson(page, 'lagrange');
+      // Six points: the aligned quintics of every coordinate, which no line break can narrow.
+      for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Add a point' }).click();
+      const wide = page.locator('[data-view="equations"] .tex').last();
+      await expect.poll(() => wide.evaluate((n) => n.scrollWidth > n.clientWidth)).toBe(true);
+      await expect(wide).toHaveAttribute('tabindex', '0');
+      await wide.focus();
       await page.keyboard.press('ArrowRight');
-      await expect.poll(() => matrix.evaluate((n) => n.scrollLeft)).toBeGreaterThan(0);
+      await expect.poll(() => wide.evaluate((n) => n.scrollLeft)).toBeGreaterThan(0);
       await page.setViewportSize({ width: 1800, height: 900 });
-      await expect.poll(() => matrix.evaluate((n) => n.scrollWidth > n.clientWidth)).toBe(false);
-      await expect(matrix).not.toHaveAttribute('tabindex');
+      await expect.poll(() => wide.evaluate((n) => n.scrollWidth > n.clientWidth)).toBe(false);
+      await expect(wide).not.toHaveAttribute('tabindex');
     });
 
     test('every overflowing region of every slide can take focus or holds something that can', async ({ page, errors }) => {

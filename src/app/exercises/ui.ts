@@ -8,7 +8,7 @@
 import { ParseError, polyToTeX, readPolynomial } from '../../core';
 import { download } from '../export';
 import { getLesson } from '../lesson';
-import { renderTeX } from '../tex';
+import { breakableList, renderTeX } from '../tex';
 import { el, keepOverflowReachable } from '../views/registry';
 import './index';
 import { joinView } from './join-view';
@@ -383,9 +383,7 @@ function showExercise(main: HTMLElement, exercise: ExerciseDefinition, seed: num
   showScore();
 
   // Inline maths in display style: on a phone it breaks after a comma instead of running off the screen.
-  // Each item between commas is a group, so a line breaks only between items, never after an "=".
-  const breakable = (tex: string) => tex.startsWith('\\begin') ? tex : `{${tex.replace(/,\\(;|quad|qquad)/g, '},\\allowbreak\\$1{')}}`;
-  const givenLines = variant.given.map((g) => el('p', { className: 'ex-given-line' }, texNode(`\\displaystyle ${breakable(g)}`, false, 'tex-inline')));
+  const givenLines = variant.given.map((g) => el('p', { className: 'ex-given-line' }, texNode(`\\displaystyle ${breakableList(g)}`, false, 'tex-inline')));
   const given = el('div', { className: 'panel ex-given', attrs: { 'data-role': 'given' } }, rich(el('p'), variant.statement), ...givenLines);
   const parts = el('ol', { className: 'ex-parts' });
   const resized = keepOverflowReachable(root);

@@ -4,6 +4,7 @@ import {
   barycentricWeights,
   defaultNodes,
   evalPoly,
+  evalPolyExact,
   lagrangeBasisExact,
   lagrangeExact,
   lebesgueConstant,
@@ -12,6 +13,7 @@ import {
   rescalePoly,
   derivativeAt,
   pointAt,
+  rational,
   type Rational,
 } from '../../core';
 import { AXIS_NAMES, formatNumber } from '../format';
@@ -20,7 +22,7 @@ import { exactValue } from '../model/cubic';
 import { plotReadings } from '../model/readings';
 import { curveSamples, fitBounds, perAxisModel } from '../model/scene';
 import type { BlendingModel, CurveShape, Handle, PerAxisModel } from '../model/types';
-import { fractionTeX, geometryTeX } from '../tex';
+import { breakableList, fractionTeX, geometryTeX } from '../tex';
 
 const MIN_POINTS = 2;
 const MAX_POINTS = 25;
@@ -64,14 +66,16 @@ function basisFormulaTeX(nodes: readonly number[], i: number): string {
 
 function stepsTeX(values: readonly Rational[], nodes: readonly number[], basis: readonly Rational[][], axis: string): { label: string; tex: string }[] {
   const steps = basis.map((li, i) => {
-    const checks = nodes.map((n) => `L_{${i}}(${n}) = ${evalPoly(li.map((c) => c.toNumber()), n) === 0 ? 0 : 1}`).join(',\\;');
+    // Exact: in doubles L₀(3) of six nodes is a rounding error away from 0, and read as 1.
+    const checks = breakableList(nodes.map((n) => `L_{${i}}(${n}) = ${evalPolyExact(li, rational(n))}`).join(',\\;'));
     return {
       label: `Step ${i + 1}`,
-      tex: `\\begin{gathered} \\text{Step ${i + 1}: } ${geometryTeX(i % 4, `L_{${i}}(t) = ${basisFormulaTeX(nodes, i)} = ${polyToTeX(li)}`)} \\\\ ${checks} \\end{gathered}`,
+      // On a phone a line may break after the label and between the quotient and the polynomial; the checks go below.
+      tex: `\\text{Step ${i + 1}: }\\allowbreak ${geometryTeX(i % 4, `L_{${i}}(t) = ${basisFormulaTeX(nodes, i)}`)}\\allowbreak ${geometryTeX(i % 4, `{} = ${polyToTeX(li)}`)} \\\\ ${checks}`,
     };
   });
   const sum = values.map((v, i) => `${fractionTeX(v.toString())}\\,${geometryTeX(i % 4, `L_{${i}}(t)`)}`).join(' + ').replace(/\+ -/g, '- ');
-  steps.push({ label: `Step ${basis.length + 1}`, tex: `\\text{Step ${basis.length + 1}: } ${axis}(t) = ${sum} = ${polyToTeX(lagrangeExact(values, nodes))}` });
+  steps.push({ label: `Step ${basis.length + 1}`, tex: `\\text{Step ${basis.length + 1}: }\\allowbreak ${axis}(t) = ${sum} = {${polyToTeX(lagrangeExact(values, nodes))}}` });
   return steps;
 }
 

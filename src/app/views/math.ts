@@ -179,7 +179,8 @@ function createBasisMatrix(root: HTMLElement, ctx: ViewContext) {
       const columns = (rows: string[][]) => rows.map((r) => r.map((x, j) => geometryTeX(j, fractionTeX(x))));
       const factor = system.basisFactor === '1' ? '' : fractionTeX(system.basisFactor);
       const m = `${factor}${matrixTeX(columns(system.basisScaled))}`;
-      renderTeX(symbolic, `M = C^{-1}R = ${m}, \\qquad ${matrixTeX(UNKNOWNS.map((u) => [u]))} = M ${geometryVectorTeX(system)}`);
+      // On a phone the product M G goes to a line of its own (styles.css, .tex .katex-display).
+      renderTeX(symbolic, `M = C^{-1}R = ${m},\\allowbreak\\qquad ${matrixTeX(UNKNOWNS.map((u) => [u]))} = M ${geometryVectorTeX(system)}`);
       system.axes.forEach((axis, i) => {
         const b = blockAt(blocks, numeric, i);
         const g = matrixTeX(axis.geometry.map((v, j) => [geometryTeX(j, fractionTeX(v))]));
@@ -189,6 +190,12 @@ function createBasisMatrix(root: HTMLElement, ctx: ViewContext) {
       drawDerivation(system);
     },
   };
+}
+
+/** A column heading for an axis: X_a (a segment's X) reads as X with a subscript a. */
+function axisHeading(name: string): HTMLTableCellElement {
+  const [base, sub] = name.split('_');
+  return el('th', { attrs: { scope: 'col' } }, base!, ...(sub ? [el('sub', { text: sub })] : []));
 }
 
 function createCoefficients(root: HTMLElement) {
@@ -206,7 +213,7 @@ function createCoefficients(root: HTMLElement) {
       if (key !== shapeKey) {
         shapeKey = key;
         cells.clear();
-        const head = el('tr', {}, el('th', { text: 'coefficient', attrs: { scope: 'col' } }), ...system.axes.map((a) => el('th', { text: a.name, attrs: { scope: 'col' } })));
+        const head = el('tr', {}, el('th', { text: 'coefficient', attrs: { scope: 'col' } }), ...system.axes.map((a) => axisHeading(a.name)));
         const rows = UNKNOWNS.map((u, i) =>
           el('tr', {}, el('th', { text: u, attrs: { scope: 'row' } }), ...system.axes.map((a) => {
             const td = el('td', { attrs: { 'data-axis': a.name.toLowerCase(), 'data-coef': u } });

@@ -97,7 +97,8 @@ function createTableWriter(table: HTMLTableElement, caption?: string) {
     const nextLayout = JSON.stringify([head, rows.map((r) => r.length)]);
     if (nextLayout !== layout) {
       layout = nextLayout;
-      const body = rows.map((r) => el('tr', {}, el('th', { attrs: { scope: 'row' } }), ...r.slice(1).map(() => el('td'))));
+      // Each cell names its column, for a phone's stacked rows (styles.css, .facts).
+      const body = rows.map((r) => el('tr', {}, el('th', { attrs: { scope: 'row' } }), ...r.slice(1).map((_, j) => el('td', { attrs: head[j + 1] ? { 'data-column': head[j + 1]! } : {} }))));
       table.replaceChildren(
         ...(caption ? [el('caption', { text: caption })] : []),
         // An empty corner is no header: a blank <th> would be announced as one.
