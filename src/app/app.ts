@@ -151,7 +151,8 @@ export function startApp(app: HTMLElement, katexSrc?: string): void {
     const brand = el('a', { className: 'brand', text: 'Spline Lab', attrs: { href: '#/' } });
     const tools = el('div', { className: 'pager' });
     if (lesson) {
-      const present = el('button', { className: 'btn', text: 'Present (P)', attrs: { type: 'button', 'data-role': 'present' } });
+      // The key is no use on a phone: there it is read, not shown (the shown-only-wide text, styles.css).
+      const present = el('button', { className: 'btn btn-parts', attrs: { type: 'button', 'data-role': 'present' } }, 'Present', el('span', { className: 'wide-only', text: '(P)' }));
       present.addEventListener('click', () => act('toggle'));
       const share = el('button', { className: 'btn', text: 'Copy link', attrs: { type: 'button', 'data-role': 'copy-link' } });
       const said = el('span', { className: 'copied', attrs: { role: 'status' } });
@@ -165,8 +166,10 @@ export function startApp(app: HTMLElement, katexSrc?: string): void {
       embed.addEventListener('click', () => mounted && openEmbedDialog(mounted.lesson, mounted.view));
       tools.append(present, share, embed, said);
     }
-    if (prev) tools.append(el('a', { className: 'btn', text: `← ${prev.title}`, attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }));
-    if (next) tools.append(el('a', { className: 'btn', text: `${next.title} →`, attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }));
+    // On a phone the neighbours' titles are read, not shown: the arrows keep the bar to two rows.
+    const title = (t: string) => el('span', { className: 'wide-only', text: t });
+    if (prev) tools.append(el('a', { className: 'btn btn-parts', attrs: { href: `#/${prev.id}`, rel: 'prev', 'data-role': 'prev' } }, '←', title(prev.title)));
+    if (next) tools.append(el('a', { className: 'btn btn-parts', attrs: { href: `#/${next.id}`, rel: 'next', 'data-role': 'next' } }, title(next.title), '→'));
     const exercises = el('a', { className: 'btn', text: 'Exercises', attrs: { href: `#/${EXERCISES_ROUTE}`, 'data-role': 'exercises' } });
     if (currentRoute().lesson === EXERCISES_ROUTE) exercises.setAttribute('aria-current', 'page');
     header.replaceChildren(brand, menu, exercises, tools);

@@ -109,3 +109,16 @@ test('on a phone the facts table shows each row as a card, every cell under its 
   await page.setViewportSize({ width: 1280, height: 800 });
   await expect(row.getByRole('cell').last()).not.toHaveAccessibleName(/^Parametric: /);
 });
+
+test('on a phone the top bar takes two rows; the arrows show no title yet keep their names', async ({ page }) => {
+  await page.setViewportSize({ width: 360, height: 740 });
+  await openLesson(page, 'hermite');
+  const rows = await page.locator('.topbar').evaluate((bar) => new Set([...bar.querySelectorAll(':scope > a, :scope > details > summary, :scope > .pager > a, :scope > .pager > button')].filter((n) => n.getClientRects().length).map((n) => { const r = n.getBoundingClientRect(); return Math.round((r.top + r.bottom) / 2); })).size);
+  expect(rows).toBe(2);
+  const previous = page.getByRole('link', { name: '← Lagrange interpolation' });
+  await expect(previous).toHaveText('←Lagrange interpolation');
+  expect((await previous.boundingBox())!.width).toBeLessThan(48);
+  await expect(page.getByRole('button', { name: 'Present (P)' })).toBeVisible();
+  await page.setViewportSize({ width: 1280, height: 800 });
+  expect((await previous.boundingBox())!.width).toBeGreaterThan(150);
+});
