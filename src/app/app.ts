@@ -151,7 +151,7 @@ export function startApp(app: HTMLElement, katexSrc?: string): void {
     const brand = el('a', { className: 'brand', text: 'Spline Lab', attrs: { href: '#/' } });
     const tools = el('div', { className: 'pager' });
     if (lesson) {
-      // The key is no use on a phone: there it is read, not shown (the shown-only-wide text, styles.css).
+      // On a phone the key hint is read, not shown (.wide-only): there is no keyboard to press it on.
       const present = el('button', { className: 'btn btn-parts', attrs: { type: 'button', 'data-role': 'present' } }, 'Present', el('span', { className: 'wide-only', text: '(P)' }));
       present.addEventListener('click', () => act('toggle'));
       const share = el('button', { className: 'btn', text: 'Copy link', attrs: { type: 'button', 'data-role': 'copy-link' } });
