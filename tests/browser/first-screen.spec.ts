@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Browser, Page } from '@playwright/test';
-import { expect, katexMarkup, openLesson, test } from './fixtures';
+import { expect, katexMarkup, openLesson, routesListed, test } from './fixtures';
 
 /**
  * The lessons' page carries KaTeX's HTML for every lesson's first screen (vite.config.ts,
@@ -9,11 +9,6 @@ import { expect, katexMarkup, openLesson, test } from './fixtures';
  */
 
 const katexSource = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex.min.js'), 'utf8');
-
-async function lessonIds(page: Page): Promise<string[]> {
-  await page.goto('./');
-  return page.locator('main a[href^="#/"]').evaluateAll((links) => [...new Set(links.map((a) => a.getAttribute('href')!.slice(2)))]);
-}
 
 interface FirstScreen {
   /** Whether KaTeX's script had been asked for: a formula of the first screen waited for it. */
@@ -68,7 +63,7 @@ async function firstScreen(browser: Browser, page: Page, id: string, { width = 1
 test('every lesson’s first screen is typeset before KaTeX loads, at laptop, projector and phone sizes', async ({ browser, page, errors }) => {
   void errors;
   test.setTimeout(120_000);
-  const ids = await lessonIds(page);
+  const ids = await routesListed(page);
   expect(ids.length).toBeGreaterThanOrEqual(10);
   let formulas = 0;
   for (const [width, height] of [[1280, 800], [1920, 1080], [390, 844]] as const) {

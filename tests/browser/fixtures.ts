@@ -15,6 +15,13 @@ export const test = base.extend<{ errors: string[] }>({
 
 export { expect };
 
+/** The routes a list page links to: the contents' lessons (path ""), or the exercises ("exercises"). */
+export async function routesListed(page: Page, path = ''): Promise<string[]> {
+  await page.goto(`./#/${path}`);
+  await expect(page.locator('main a[href^="#/"]').first()).toBeVisible();
+  return page.locator('main a[href^="#/"]').evaluateAll((links) => [...new Set(links.map((a) => a.getAttribute('href')!.slice(2)))]);
+}
+
 /** Opens a lesson with a clean saved state. */
 export async function openLesson(page: Page, id: string): Promise<void> {
   await page.goto('./');

@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { expect, openLesson, test } from './fixtures';
+import { expect, openLesson, routesListed, test } from './fixtures';
 
 /**
  * On a phone every formula, matrix and table a lesson or an exercise shows fits its panel: a
@@ -13,12 +13,6 @@ const PHONES = [
   { width: 360, height: 740 },
   { width: 320, height: 640 },
 ];
-
-async function contentsLinks(page: Page, path: string): Promise<string[]> {
-  await page.goto(`./#/${path}`);
-  await expect(page.locator('main a[href^="#/"]').first()).toBeVisible();
-  return page.locator('main a[href^="#/"]').evaluateAll((links) => [...new Set(links.map((a) => a.getAttribute('href')!.slice(2)))]);
-}
 
 /** What runs past its panel's edge on the page as shown: formulas, tables and the page itself. */
 function overflowing(page: Page): Promise<string[]> {
@@ -50,7 +44,7 @@ for (const size of PHONES) {
 
     test('every lesson shows all its maths and tables inside their panels', async ({ page }) => {
       const found: string[] = [];
-      for (const id of await contentsLinks(page, '')) {
+      for (const id of await routesListed(page)) {
         await openLesson(page, id);
         found.push(...(await overflowing(page)).map((f) => `${id} — ${f}`));
       }
@@ -59,7 +53,7 @@ for (const size of PHONES) {
 
     test('every exercise shows its question and answer fields inside the screen', async ({ page }) => {
       const found: string[] = [];
-      for (const route of (await contentsLinks(page, 'exercises')).filter((r) => r.startsWith('exercises/'))) {
+      for (const route of (await routesListed(page, 'exercises')).filter((r) => r.startsWith('exercises/'))) {
         await page.goto(`./#/${route}`);
         await expect(page.locator('[data-role="given"]')).toBeVisible();
         await expect(page.locator('[aria-busy]')).toHaveCount(0);

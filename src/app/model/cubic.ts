@@ -19,6 +19,7 @@ import {
   type Rational,
   type RationalLike,
   cubicFamily,
+  commonDenominator,
   greatestCommonFactor,
 } from '../../core';
 import { AXIS_NAMES, formatExact } from '../format';
@@ -50,14 +51,7 @@ function factorTeX(r: Rational): string {
 
 /** The largest 1/n with every entry of the matrix a whole multiple of it (for ½[…], 1/6[…]). */
 export function commonFactor(m: readonly (readonly Rational[])[]): Rational {
-  let den = 1n;
-  for (const row of m) for (const x of row) den = lcm(den, x.den);
-  return rational(`1/${den}`);
-}
-
-function lcm(a: bigint, b: bigint): bigint {
-  const g = (x: bigint, y: bigint): bigint => (y === 0n ? x : g(y, x % y));
-  return (a / g(a, b)) * b;
+  return rational(`1/${commonDenominator(m.flat())}`);
 }
 
 const strings = (m: readonly (readonly Rational[])[]) => m.map((row) => row.map(String));
@@ -99,7 +93,8 @@ function invariantSystem(kind: CubicKind, tension: RationalLike): Omit<SystemMod
     geometryMapFactor: mapFactor.toString(),
     geometryMapScaled: system.geometryMap.map((row) => row.map((x) => x.div(mapFactor).toString())),
     geometryRows: system.geometryMap.map((row) => {
-      const f = greatestCommonFactor(row);
+      // A row of one term keeps its coefficient: X(0) = x_1, not 1(x_1).
+      const f = row.filter((x) => !x.isZero()).length > 1 ? greatestCommonFactor(row) : ONE;
       return { factor: f.toString(), scaled: row.map((x) => x.div(f).toString()) };
     }),
     derivation,

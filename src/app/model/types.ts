@@ -92,7 +92,7 @@ export interface SystemModel {
   /** The same for R: B-spline's sixths and thirds read as 1/6[1 4 1 0; …]. */
   geometryMapFactor?: string;
   geometryMapScaled?: string[][];
-  /** Each row of R as its own factor times whole numbers, for the equations: B-spline's d = 1/6(x₁ + 4x₂ + x₃). */
+  /** Each row of R of two terms or more as its own factor times whole numbers, for the equations: B-spline's d = 1/6(x₁ + 4x₂ + x₃); factor "1" otherwise. */
   geometryRows: { factor: string; scaled: string[] }[];
   derivation: DerivationStep[];
   axes: SystemAxis[];

@@ -63,9 +63,7 @@ function createEquations(root: HTMLElement, _ctx: ViewContext) {
             const rRow = system.geometryMap[i]!;
             const { factor, scaled } = system.geometryRows[i]!;
             // One factor before the terms, not one in each: d = 1/6(x₁ + 4x₂ + x₃) also fits a phone.
-            const terms = rRow.filter((x) => x !== '0').length;
-            const combination =
-              factor !== '1' && terms > 1 ? `${fractionTeX(factor)}(${combinationTeX(scaled, names, (j) => j)})` : combinationTeX(rRow, names, (j) => j);
+            const combination = factor === '1' ? combinationTeX(rRow, names, (j) => j) : `${fractionTeX(factor)}(${combinationTeX(scaled, names, (j) => j)})`;
             const rhs = isUnitRow(rRow)
               ? geometryTeX(rRow.indexOf('1'), fractionTeX(axis.constraintValues[i]!))
               : `${combination} = ${fractionTeX(axis.constraintValues[i]!)}`;
