@@ -125,9 +125,10 @@ const NUMBER = /-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/g;
 /**
  * A writer of plain text into `into` (inside a `.live-numbers` block) that keeps its words and
  * writes only its numbers, each by setNumber: while the words stay, a drag changes numbers on
- * faces and the line around them is not laid out again. New words build the text anew.
+ * faces and the line around them is not laid out again. New words build the text anew. With
+ * `now`, the numbers are written at once too (a caller that paces its writes itself).
  */
-export function liveText(into: HTMLElement): (text: string) => void {
+export function liveText(into: HTMLElement): (text: string, now?: boolean) => void {
   let words: string | null = null;
   let numbers: HTMLElement[] = [];
   /** What each number last showed: one that did not change is not written, and gets no face. */
@@ -141,7 +142,7 @@ export function liveText(into: HTMLElement): (text: string) => void {
       setNumber(numbers[i]!, value);
     }),
   );
-  return (text) => {
+  return (text, now = false) => {
     const values = text.match(NUMBER) ?? [];
     const between = text.split(NUMBER);
     const key = between.join('\u0000');
@@ -154,7 +155,7 @@ export function liveText(into: HTMLElement): (text: string) => void {
       into.replaceChildren(...between.flatMap((w, i) => [...(w ? [w] : []), ...(numbers[i] ? [numbers[i]] : [])]));
     }
     // New words come with their numbers at once: a badge that turns from "holds" to "fails" says so in that frame.
-    writeNumbers(values, fresh);
+    writeNumbers(values, now || fresh);
   };
 }
 

@@ -123,8 +123,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     },
     ended: () => {
       if (unspoken) describeScene(unspoken.scene, unspoken.t);
-      // The lift writes the table at once: a paced write still due would only write it again.
-      writeTable.cancel();
+      // The lift writes the text at once: a paced write still due would only write it again.
+      writeText.cancel();
       tableWaiting.catchUp(true);
     },
   });
@@ -363,7 +363,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   function drawTReadout(scene: CurveScene, t: number) {
     const marker = scene.marker;
     const point = marker ? ` · ${marker.label} = (${marker.point.map((x) => formatNumber(x)).join(', ')}) · arrow: velocity ÷ 3` : '';
-    writeTReadout(`t = ${formatNumber(t, 2)}${point}`);
+    writeTReadout(`t = ${formatNumber(t, 2)}${point}`, true);
   }
 
   /** A table row takes the colour of the handle it edits (its row index if none). */
@@ -425,11 +425,30 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   // Its fields, not its caption: at 1920×1080 the caption alone shows below the plot.
   const table = { panel: tableWrap, sight: tableBody, refresh: () => drawTable(tableState) };
   const tableWaiting = createWaiting([table]);
+
   /**
-   * During a drag, a table in sight is written at a reader's pace (each field written costs its
-   * layout: 0.73 → 0.70 ms per move in the lone-curve embed). In between it waits, busy.
+   * The text around the plot: its status lines, legend, t slider and readout, and the table.
+   * All of it is read rather than watched, so during a drag it is written at a reader's pace
+   * (writtenAtReadingPace) while the plot follows every frame; in between, the table waits, busy.
+   * Checking each part for changes in every frame, and writing the numbers that had, was about
+   * a quarter of the lone-curve embed's work per move.
    */
-  const writeTable = writtenAtReadingPace<void>(() => tableWaiting.show(table), () => tableWaiting.wait(table));
+  function drawText({ scene, state, t }: { scene: CurveScene; state: LessonState; t: number }) {
+    tableState = state;
+    if (pointer.isDragging() && tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
+    else tableWaiting.show(table);
+    drawReadouts(scene.readouts ?? []);
+    drawLegend(scene);
+    const [tMin, tMax] = scene.tRange ?? [0, 1];
+    setAttr(tInput, 'min', String(tMin));
+    setAttr(tInput, 'max', String(tMax));
+    if (tInput.value !== String(t)) tInput.value = String(t);
+    setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(t)}`);
+    drawTReadout(scene, t);
+    setHidden(tRow, !scene.marker);
+    setHidden(tReadout, !scene.marker);
+  }
+  const writeText = writtenAtReadingPace(drawText, () => tableWaiting.wait(table));
 
   function commitField(input: HTMLInputElement, row: number, axis: number) {
     const state = ctx.getState();
@@ -496,7 +515,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   return {
     dispose: () => {
-      writeTable.cancel();
+      writeText.cancel();
       tableWaiting.dispose();
     },
     update(model: import('../model/types').LessonModel, state: LessonState) {
@@ -509,23 +528,12 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       drawOverlays(scene);
       drawMarker(scene);
       drawHandles(scene);
-      tableState = state;
-      if (pointer.isDragging() && tableWaiting.isOffscreen(tableBody)) tableWaiting.wait(table);
-      else writeTable(undefined, !pointer.isDragging());
-      drawReadouts(scene.readouts ?? []);
-      drawLegend(scene);
       const [tMin, tMax] = scene.tRange ?? [0, 1];
-      setAttr(tInput, 'min', String(tMin));
-      setAttr(tInput, 'max', String(tMax));
       // A t left over from another range (a lesson switching modes) is shown where the lesson clamps it.
       const t = Math.min(Math.max(state.t, tMin), tMax);
-      if (tInput.value !== String(t)) tInput.value = String(t);
-      setAttr(tInput, 'aria-valuetext', `t = ${formatNumber(t)}`);
       if (pointer.isDragging()) unspoken = { scene, t };
       else describeScene(scene, t);
-      drawTReadout(scene, t);
-      setHidden(tRow, !scene.marker);
-      setHidden(tReadout, !scene.marker);
+      writeText({ scene, state, t });
     },
   };
 }
