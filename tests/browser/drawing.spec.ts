@@ -1,6 +1,7 @@
 import type { Page } from '@playwright/test';
 import { cubicCoefficients, flattenFunction, maxDeviation, pointAt, uniformParams } from '../../src/core';
-import { dragHandle, expect, openLesson, test } from './fixtures';
+import { READING_PACE_MS } from '../../src/app/pointer';
+import { dragHandle, expect, openLesson, pressHandle, test } from './fixtures';
 
 const readouts = (page: Page) => page.locator('[data-view="curve"] .readouts');
 
@@ -84,6 +85,32 @@ test.describe('Drawing a curve', () => {
     await expect.poll(async () => (await shown(page)).deviation).not.toBe(before.deviation);
     const curve = await coreCurve(page);
     expect((await shown(page)).deviation).toBe(threeDigits(maxDeviation(curve, uniformParams(0, 1, 8))));
+  });
+
+  test('during a drag the status lines under the plot are written at a reader’s pace, and the newest at the lift', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'drawing');
+    await readouts(page).evaluate((node) => {
+      const w = window as unknown as { writes: number[] };
+      w.writes = [];
+      new MutationObserver(() => w.writes.push(performance.now())).observe(node, { subtree: true, characterData: true, childList: true });
+    });
+    const before = await shown(page);
+    const [x, y] = await pressHandle(page, 'p1');
+    const moves = 40;
+    for (let i = 1; i <= moves; i++) await page.mouse.move(x + 3 * i, y - 2 * i);
+    await page.waitForTimeout(2 * READING_PACE_MS);
+    const writes = await page.evaluate(() => (window as unknown as { writes: number[] }).writes);
+    // The deviation changes with most moves: written each frame, its writes would be a frame apart.
+    expect(writes.length).toBeGreaterThanOrEqual(2);
+    const gaps = writes.slice(1).map((t, k) => t - writes[k]!);
+    expect(Math.min(...gaps)).toBeGreaterThan(READING_PACE_MS - 10);
+    // A last move, lifted at once: the lift writes the newest deviation, not the interval's.
+    await page.mouse.move(x + 3 * moves + 40, y - 2 * moves - 30);
+    await page.mouse.up();
+    const after = await shown(page);
+    expect(after.deviation).not.toBe(before.deviation);
+    expect(after.deviation).toBe(threeDigits(maxDeviation(await coreCurve(page), uniformParams(0, 1, 8))));
   });
 
   test('the keyboard moves a control point and the numbers follow', async ({ page, errors }) => {

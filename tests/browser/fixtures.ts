@@ -97,7 +97,6 @@ export async function shownCoefficients(page: Page): Promise<Record<string, stri
   });
 }
 
-/** Drags a handle (by data-id) by a world-independent pixel offset. */
 /** Presses the pointer on the centre of curve handle `id` and leaves it down; returns where. */
 export async function pressHandle(page: Page, id: string): Promise<[number, number]> {
   const handle = page.locator(`[data-view="curve"] .handle[data-id="${id}"] .handle-dot`);
@@ -110,6 +109,7 @@ export async function pressHandle(page: Page, id: string): Promise<[number, numb
   return [x, y];
 }
 
+/** Drags a handle (by data-id) by a world-independent pixel offset. */
 export async function dragHandle(page: Page, id: string, dx: number, dy: number): Promise<void> {
   const [x, y] = await pressHandle(page, id);
   for (let i = 1; i <= 8; i++) await page.mouse.move(x + (dx * i) / 8, y + (dy * i) / 8);

@@ -430,8 +430,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
    * The text around the plot: its status lines, legend, t slider and readout, and the table.
    * All of it is read rather than watched, so during a drag it is written at a reader's pace
    * (writtenAtReadingPace) while the plot follows every frame; in between, the table waits, busy.
-   * Checking each part for changes in every frame, and writing the numbers that had, was about
-   * a quarter of the lone-curve embed's work per move.
+   * Checked for changes in every frame, this text cost the lone-curve embed about 0.04 of its
+   * 0.44 ms of work per move, for numbers already shown only 8 times a second.
    */
   function drawText({ scene, state, t }: { scene: CurveScene; state: LessonState; t: number }) {
     tableState = state;
