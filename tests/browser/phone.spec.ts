@@ -104,11 +104,14 @@ test('on a phone the facts table shows each row as a card, every cell under its 
   await expect(row.getByRole('cell').last()).not.toHaveAccessibleName(/^Parametric: /);
 });
 
-test('on a phone the top bar takes two rows; the arrows show no title yet keep their names', async ({ page }) => {
+test('on a phone the top bar takes two rows, down to 320 px; the arrows show no title yet keep their names', async ({ page }) => {
   await page.setViewportSize({ width: 360, height: 740 });
   await openLesson(page, 'hermite');
-  const rows = await page.locator('.topbar').evaluate((bar) => new Set([...bar.querySelectorAll(':scope > a, :scope > details > summary, :scope > .pager > a, :scope > .pager > button')].filter((n) => n.getClientRects().length).map((n) => { const r = n.getBoundingClientRect(); return Math.round((r.top + r.bottom) / 2); })).size);
-  expect(rows).toBe(2);
+  const rows = () => page.locator('.topbar').evaluate((bar) => new Set([...bar.querySelectorAll(':scope > a, :scope > details > summary, :scope > .pager > a, :scope > .pager > button')].filter((n) => n.getClientRects().length).map((n) => { const r = n.getBoundingClientRect(); return Math.round((r.top + r.bottom) / 2); })).size);
+  expect(await rows()).toBe(2);
+  await page.setViewportSize({ width: 320, height: 640 });
+  expect(await rows()).toBe(2);
+  await page.setViewportSize({ width: 360, height: 740 });
   const previous = page.getByRole('link', { name: '← Lagrange interpolation' });
   await expect(previous).toHaveText('←Lagrange interpolation');
   expect((await previous.boundingBox())!.width).toBeLessThan(48);
