@@ -90,10 +90,21 @@ test.describe('Drawing a curve', () => {
   test('during a drag the status lines under the plot are written at a reader’s pace, and the newest at the lift', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'drawing');
-    await readouts(page).evaluate((node) => {
+    // When each write to the status lines is made: an observer would hear a write made during a
+    // move only once the rest of that move's views have drawn, up to tens of ms later.
+    await readouts(page).evaluate((lines) => {
       const w = window as unknown as { writes: number[] };
       w.writes = [];
-      new MutationObserver(() => w.writes.push(performance.now())).observe(node, { subtree: true, characterData: true, childList: true });
+      for (const [proto, name] of [[CharacterData.prototype, 'data'], [Node.prototype, 'textContent']] as const) {
+        const own = Object.getOwnPropertyDescriptor(proto, name)!;
+        Object.defineProperty(proto, name, {
+          ...own,
+          set(this: Node, value: string) {
+            if (lines.contains(this)) w.writes.push(performance.now());
+            own.set!.call(this, value);
+          },
+        });
+      }
     });
     const before = await shown(page);
     const [x, y] = await pressHandle(page, 'p1');
@@ -102,8 +113,10 @@ test.describe('Drawing a curve', () => {
     await page.waitForTimeout(2 * READING_PACE_MS);
     const writes = await page.evaluate(() => (window as unknown as { writes: number[] }).writes);
     // The deviation changes with most moves: written each frame, its writes would be a frame apart.
-    expect(writes.length).toBeGreaterThanOrEqual(2);
-    const gaps = writes.slice(1).map((t, k) => t - writes[k]!);
+    // One write sets its lines within a few ms (a frame is 16 ms).
+    const times = writes.filter((t, i) => i === 0 || t - writes[i - 1]! > 5);
+    expect(times.length).toBeGreaterThanOrEqual(2);
+    const gaps = times.slice(1).map((t, k) => t - times[k]!);
     expect(Math.min(...gaps)).toBeGreaterThan(READING_PACE_MS - 10);
     // A last move, lifted at once: the lift writes the newest deviation, not the interval's.
     await page.mouse.move(x + 3 * moves + 40, y - 2 * moves - 30);
