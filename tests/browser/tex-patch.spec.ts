@@ -296,12 +296,19 @@ test.describe('patched formulas', () => {
       const later = window.setTimeout;
       window.setTimeout = ((run: () => void, ms?: number) => later(run, Math.max(ms ?? 0, 300))) as typeof window.setTimeout;
     });
-    await page.goto('./');
-    await page.evaluate(() => localStorage.clear());
-    await page.goto('./#/catmull-rom');
-    const [x, y] = await pressHandle(page, 'p2');
-    // The premise: some panel or formula below the screen had not been typeset yet.
-    expect(await page.locator('[data-view][aria-busy]').count()).toBeGreaterThan(0);
+    // The premise: some panel or formula below the screen has not been typeset yet when the point
+    // is pressed. On a fast moment the catch-up can still win the race: then the page is opened again.
+    let pressed: [number, number] | null = null;
+    for (let attempt = 0; attempt < 3 && !pressed; attempt++) {
+      await page.goto('./');
+      await page.evaluate(() => localStorage.clear());
+      await page.goto('./#/catmull-rom');
+      const at = await pressHandle(page, 'p2');
+      if ((await page.locator('[data-view][aria-busy]').count()) > 0) pressed = at;
+      else await page.mouse.up();
+    }
+    expect(pressed, 'a panel below the screen was still waiting when the point was pressed').not.toBeNull();
+    const [x, y] = pressed!;
     for (let i = 1; i <= 6; i++) await page.mouse.move(x + 8 * i, y + 5 * i);
     await page.mouse.up();
     await expect(page.locator('[data-view][aria-busy], [data-view] [aria-busy]')).toHaveCount(0);
