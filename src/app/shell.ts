@@ -7,14 +7,14 @@ import type { LessonModel } from './model/types';
 import { downloadPng, downloadState, downloadSvg, panelTeX, readStateFile } from './export';
 import { clearState, loadState, saveState } from './persist';
 import { createSizeHold } from './hold';
-import { isPointerDown, onPointerLift } from './pointer';
+import { isPointerDown, onPointerLift, writtenAtReadingPace } from './pointer';
 import { holdNumbers, placeFaces } from './live-numbers';
 import { createWaiting, isBelowFold } from './waiting';
 import { drawFirstScreen, typesetInSteps } from './tex';
 import { present } from './model/lazy';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
-import { createView, el, keepOverflowReachable, setHidden, setText, type ViewContext, type ViewInstance } from './views/registry';
+import { createView, el, keepOverflowReachable, setHidden, setText, viewDragPace, type ViewContext, type ViewInstance } from './views/registry';
 
 export interface MountedLesson {
   root: HTMLElement;
@@ -214,6 +214,20 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     sizes.release();
     waiting.catchUp(true);
   });
+  /** Whether a render is drawing: it holds the numbers before and places their faces after. */
+  let rendering = false;
+  // During a drag the views that are read (viewDragPace) follow at a reader's pace: with the
+  // plots of a frame when the pace allows, else on their own between frames, and at the lift.
+  const drawRead = writtenAtReadingPace((entries: readonly (typeof waitingViews)[number][]) => {
+    const between = !rendering && isPointerDown();
+    if (between) holdNumbers();
+    for (const entry of entries) {
+      if (entry.panel.hidden) continue;
+      if (isPointerDown() && waiting.isOffscreen(entry.panel)) waiting.wait(entry);
+      else waiting.show(entry);
+    }
+    if (between) placeFaces();
+  });
   const render = (state: LessonState) => {
     let model: LessonModel;
     try {
@@ -244,14 +258,22 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     // panels below it, and the formulas below it in a panel that reaches past it (tex.ts). The
     // first view shown is on it: asking the layout about it would only lay out empty panels.
     let belowFold = false;
+    const read: typeof shown = [];
     const draw = () =>
       shown.forEach((entry, i) => {
         if (first && i > 0) belowFold ||= isBelowFold(entry.panel);
         if (first ? belowFold : dragging && waiting.isOffscreen(entry.panel)) waiting.wait(entry);
+        else if (dragging && viewDragPace(entry.name) === 'reading') read.push(entry);
         else waiting.show(entry);
       });
-    if (first) drawFirstScreen(draw);
-    else draw();
+    rendering = true;
+    try {
+      if (first) drawFirstScreen(draw);
+      else draw();
+      if (dragging) drawRead(read);
+    } finally {
+      rendering = false;
+    }
     if (dragging) placeFaces();
     waiting.drain();
     checkOverflow();
@@ -266,6 +288,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     dispose: () => {
       store.dispose();
       waiting.dispose();
+      drawRead.cancel();
       for (const { view } of views) view.dispose?.();
       stopListening();
       sizes.release();

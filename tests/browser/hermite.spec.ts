@@ -1,4 +1,5 @@
 import { cubicCoefficientsExact } from '../../src/core';
+import { READING_PACE_MS } from '../../src/app/pointer';
 import { dragHandle, expect, firstFrame, openLesson, pressHandle, shownCoefficients, tablePoints, tableText, test } from './fixtures';
 
 const COEFFICIENT_AXES = ['x', 'y'] as const;
@@ -81,6 +82,49 @@ test.describe('Hermite lesson', () => {
     await expect(page.locator('[data-view="curve"] .handle[data-id="p1"]')).toHaveAttribute('aria-valuetext', spoken);
     await expect(page.locator('[data-view="curve"] .handle[data-id="p1"]')).toHaveAttribute('aria-valuenow', x);
     await expect(page.locator('[data-view="curve"] svg.curve-svg > title')).toContainText(spoken);
+  });
+
+  test('during a drag the curve follows every frame and the maths at a reader’s pace; the lift shows the last position', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openLesson(page, 'hermite');
+    // When each frame first shows a new curve path and new equations' TeX.
+    await page.evaluate(() => {
+      const w = window as unknown as { changes: { curve: number[]; maths: number[] }; stopLooking: boolean };
+      w.changes = { curve: [], maths: [] };
+      const curve = document.querySelector('[data-view="curve"] path.shape-main')!;
+      const maths = document.querySelector('[data-view="equations"] .tex')!;
+      const last = { curve: curve.getAttribute('d'), maths: maths.getAttribute('data-tex') };
+      const look = (now: number) => {
+        const shown = { curve: curve.getAttribute('d'), maths: maths.getAttribute('data-tex') };
+        for (const key of ['curve', 'maths'] as const) {
+          if (shown[key] !== last[key]) w.changes[key].push(now);
+          last[key] = shown[key];
+        }
+        if (!w.stopLooking) requestAnimationFrame(look);
+      };
+      requestAnimationFrame(look);
+    });
+    const [x, y] = await pressHandle(page, 'p1');
+    // One call of many steps: its moves come about a frame apart, faster than a reader's pace.
+    await page.mouse.move(x + 160, y - 120, { steps: 40 });
+    const changes = await page.evaluate(() => {
+      const w = window as unknown as { changes: { curve: number[]; maths: number[] }; stopLooking: boolean };
+      w.stopLooking = true;
+      return w.changes;
+    });
+    // The curve changes with most moves (two moves may share a frame, or a grid position).
+    expect(changes.curve.length).toBeGreaterThan(15);
+    // The equations follow during the drag, never twice within READING_PACE_MS (a frame is seen up
+    // to a frame late: 16.7 ms, and slack for a busy machine). Drawn every frame, they changed a frame or two apart.
+    expect(changes.maths.length).toBeGreaterThan(2);
+    const gaps = changes.maths.slice(1).map((t, i) => t - changes.maths[i]!);
+    expect(Math.min(...gaps)).toBeGreaterThan(READING_PACE_MS - 30);
+    await page.mouse.move(x + 170, y - 130);
+    await page.mouse.up();
+    // The lift draws the last position at once, in the equations and in every panel that waited.
+    expect(await equationCoefficients(page)).toEqual(await coreCoefficients(page));
+    expect(await shownCoefficients(page)).toEqual(await coreCoefficients(page));
   });
 
   test('a panel out of sight during a drag catches up when scrolled into view, and every panel once the pointer lifts', async ({ page, errors }) => {

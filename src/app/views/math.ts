@@ -244,8 +244,8 @@ function createCoefficients(root: HTMLElement) {
   };
 }
 
-defineView('equations', 'Constraint equations', createEquations);
-defineView('constraint-matrix', 'Constraint matrix', (root) => createConstraintMatrix(root));
-defineView('basis-matrix', 'Basis matrix', createBasisMatrix);
-defineView('coefficients', 'Coefficients', (root) => createCoefficients(root));
+defineView('equations', 'Constraint equations', createEquations, { dragPace: 'reading' });
+defineView('constraint-matrix', 'Constraint matrix', (root) => createConstraintMatrix(root), { dragPace: 'reading' });
+defineView('basis-matrix', 'Basis matrix', createBasisMatrix, { dragPace: 'reading' });
+defineView('coefficients', 'Coefficients', (root) => createCoefficients(root), { dragPace: 'reading' });
 

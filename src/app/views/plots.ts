@@ -347,4 +347,4 @@ function createNotes(root: HTMLElement) {
 
 defineView('blending', 'Blending functions', createBlending);
 defineView('per-axis', 'Coordinates against t', (root) => createPerAxis(root), { typesets: false });
-defineView('notes', 'What the numbers say', (root) => createNotes(root), { typesets: false });
+defineView('notes', 'What the numbers say', (root) => createNotes(root), { typesets: false, dragPace: 'reading' });

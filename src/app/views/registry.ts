@@ -22,16 +22,28 @@ export interface ViewInstance {
 
 export type ViewFactory = (root: HTMLElement, ctx: ViewContext) => ViewInstance;
 
-const views = new Map<ViewName, { title: string; factory: ViewFactory; typesets: boolean }>();
+/**
+ * How a view follows a drag: a plot is watched and is drawn every frame; maths and words are
+ * read, and digits that change sixty times a second cannot be, so they follow at a reader's
+ * pace (READING_PACE_MS) and catch up when the pointer lifts.
+ */
+export type DragPace = 'frame' | 'reading';
+
+const views = new Map<ViewName, { title: string; factory: ViewFactory; typesets: boolean; dragPace: DragPace }>();
 
 /** `typesets: false` declares a view that never shows a formula: an embed of such views alone loads no KaTeX. */
-export function defineView(name: ViewName, title: string, factory: ViewFactory, { typesets = true } = {}): void {
-  views.set(name, { title, factory, typesets });
+export function defineView(name: ViewName, title: string, factory: ViewFactory, { typesets = true, dragPace = 'frame' as DragPace } = {}): void {
+  views.set(name, { title, factory, typesets, dragPace });
 }
 
 /** Whether a view may typeset a formula (an unknown one may). */
 export function viewTypesets(name: ViewName): boolean {
   return views.get(name)?.typesets ?? true;
+}
+
+/** How a view follows a drag (DragPace). */
+export function viewDragPace(name: ViewName): DragPace {
+  return views.get(name)?.dragPace ?? 'frame';
 }
 
 export function createView(name: ViewName, root: HTMLElement, ctx: ViewContext): ViewInstance {
