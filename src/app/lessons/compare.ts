@@ -1,6 +1,7 @@
 import { continuityAtJoin, derivativeFloat, evalPoly, rescalePoly, type JoinContinuity } from '../../core';
 import { defineLesson, withPoint } from '../lesson';
 import { segmentCoefficients } from '../model/cubic';
+import { lazy, once } from '../model/lazy';
 import { curveSamples, withWindowAround } from '../model/scene';
 import { windowedSegments } from '../model/spline';
 import type { Badge, CurveShape, Handle } from '../model/types';
@@ -121,9 +122,13 @@ const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const level = (letter: string, k: number) => (k < 0 ? `not ${letter}⁰` : `${letter}${SUPERSCRIPTS[k] ?? k}`);
 const pointNames = (indices: readonly number[]) => indices.map((i) => `P${i}`).join(', ');
 
-interface Measured {
+/** A family's curve as drawn: its pieces. */
+interface Drawn {
   family: Family;
   pieces: Piece[];
+}
+
+interface Measured extends Drawn {
   /** Indices of the points the curve passes through. */
   through: number[];
   joins: JoinContinuity[];
@@ -131,8 +136,8 @@ interface Measured {
   weakestG: number;
 }
 
-function measure(family: Family, points: Points, tolerance: number): Measured {
-  const pieces = family.pieces(points);
+/** What the notes say of a family's pieces: the points they pass through and how smooth their joins are. */
+function measure({ family, pieces }: Drawn, points: Points, tolerance: number): Measured {
   // The speed bound belongs to the piece: found once, not once per point.
   const halfSpeeds = pieces.map(({ coefficients }) => speedBound(coefficients) / 2);
   const through = range(0, points.length).filter((i) => comesWithin(pieces, halfSpeeds, points[i]!, tolerance));
@@ -163,6 +168,19 @@ function piecesList(indices: readonly number[]): string {
   return indices.length === 0 ? 'none' : indices.map((j) => j + 1).join(', ');
 }
 
+/** What stays true whatever the points: written once. */
+const NOTES = [
+  'Bézier pieces take the points in fours that share their ends: P0, P1, P2, P3 make the first piece and P3, P4, P5, P6 the second. ' +
+    'The curve reaches P0, P3 and P6; the points between only pull on it.',
+  'Interpolating curves (Lagrange, Catmull-Rom) pass through every point. Approximating ones (Bézier, B-spline) are pulled toward points they need not touch, and pay for it with control: ' +
+    'the B-spline gets C² joins, and Bézier handles set the tangents directly.',
+  'Catmull-Rom neighbours share a tangent, so their joins are C¹; B-spline neighbours also share the second derivative. Two Bézier pieces share only P3, ' +
+    'unless P2, P3, P4 line up (G¹) with P3 exactly halfway (C¹).',
+  'Local control: a Catmull-Rom or B-spline piece reads four neighbouring points, so one point reaches at most 4 pieces; a Bézier point belongs to one piece, or two where pieces meet. ' +
+    'The Lagrange polynomial depends on every point everywhere.',
+  'The lecture’s whole story in one picture: complicated curves are simple ones joined end to end. Three of these curves are chains of cubics, and a family decides only what neighbouring pieces share where they meet.',
+];
+
 const POINTS = [[0, 0], [1, 2], [3, 2.5], [4, 0.5], [5, -1], [7, -0.5], [8, 1.5]];
 
 export const compare = defineLesson({
@@ -191,11 +209,12 @@ export const compare = defineLesson({
     const points = state.points;
     const n = points.length;
     const size = Math.max(1, ...[0, 1].map((k) => Math.max(...points.map((p) => p[k]!)) - Math.min(...points.map((p) => p[k]!))));
-    const measured = FAMILIES.map((f) => measure(f, points, THROUGH_TOLERANCE * size));
-    const [lagrange, catmullRom, bezier, bspline] = measured as [Measured, Measured, Measured, Measured];
+    const drawn: Drawn[] = FAMILIES.map((family) => ({ family, pieces: family.pieces(points) }));
+    // What the notes say is found when they are drawn: during a drag at a reader's pace, not every frame.
+    const measured = once(() => drawn.map((d) => measure(d, points, THROUGH_TOLERANCE * size)) as [Measured, Measured, Measured, Measured]);
     const moved = Number(state.options.lastMoved);
-    const dependents = (m: Measured) => (moved >= 0 ? range(0, m.pieces.length).filter((j) => m.pieces[j]!.window.includes(moved)) : []);
-    const visible = measured.filter((m) => state.options[m.family.option]);
+    const dependents = (m: Drawn) => (moved >= 0 ? range(0, m.pieces.length).filter((j) => m.pieces[j]!.window.includes(moved)) : []);
+    const visible = drawn.filter((m) => state.options[m.family.option]);
 
     const highlights: CurveShape[] = visible.flatMap((m) =>
       dependents(m).map((j) => ({ id: `hl-${m.family.id}-${j}`, segments: [m.pieces[j]!.coefficients], role: 'highlight' as const, color: m.family.color })),
@@ -204,7 +223,7 @@ export const compare = defineLesson({
       id: m.family.id, segments: m.pieces.map((p) => p.coefficients), role: 'alt', color: m.family.color, label: m.family.legend,
     }));
     const handles: Handle[] = points.map((p, i) => ({ id: `p${i}`, label: `P${i}`, position: p, color: 4, kind: 'point', row: i }));
-    const movedSummary = measured.map((m) => `${m.family.name} ${dependents(m).length} of ${m.pieces.length}`).join(', ');
+    const movedSummary = drawn.map((m) => `${m.family.name} ${dependents(m).length} of ${m.pieces.length}`).join(', ');
 
     const scene = withWindowAround(
       {
@@ -219,40 +238,34 @@ export const compare = defineLesson({
           'Dashed grey: the control polygon P0 → P6',
         ],
       },
-      () => [...points, ...measured.flatMap((m) => curveSamples(m.pieces.map((p) => p.coefficients), 17))],
+      () => [...points, ...drawn.flatMap((m) => curveSamples(m.pieces.map((p) => p.coefficients), 17))],
     );
-    return {
-      scene,
-      badges: [
-        interpolationBadge(lagrange, n, 'interpolates'),
-        interpolationBadge(catmullRom, n, 'interpolates'),
-        interpolationBadge(bezier, n, 'approximates'),
-        interpolationBadge(bspline, n, 'approximates'),
-        continuityBadge(catmullRom, 1, ''),
-        continuityBadge(bezier, 1, ` at P${bezier.pieces[1]?.window[0] ?? 3}`),
-        continuityBadge(bspline, 2, ''),
-      ],
-      table: {
-        head: ['curve', 'pieces', 'passes through', 'weakest join', moved >= 0 ? `pieces that depend on P${moved}` : 'pieces that depend on a moved point'],
-        rows: measured.map((m) => [
-          m.family.name,
-          m.pieces.length === 1 ? '1, degree 6' : `${m.pieces.length} cubics`,
-          m.through.length === n ? 'every point' : m.through.length === 0 ? 'none of the points' : pointNames(m.through),
-          m.joins.length === 0 ? 'no joins: one piece' : `${level('C', m.weakestC)}, ${level('G', m.weakestG)}`,
-          moved >= 0 ? `${piecesList(dependents(m))} (of ${m.pieces.length})` : 'drag a point',
-        ]),
+    return lazy(
+      { scene, notes: NOTES },
+      {
+        badges: () => {
+          const [lagrange, catmullRom, bezier, bspline] = measured();
+          return [
+            interpolationBadge(lagrange, n, 'interpolates'),
+            interpolationBadge(catmullRom, n, 'interpolates'),
+            interpolationBadge(bezier, n, 'approximates'),
+            interpolationBadge(bspline, n, 'approximates'),
+            continuityBadge(catmullRom, 1, ''),
+            continuityBadge(bezier, 1, ` at P${bezier.pieces[1]?.window[0] ?? 3}`),
+            continuityBadge(bspline, 2, ''),
+          ];
+        },
+        table: () => ({
+          head: ['curve', 'pieces', 'passes through', 'weakest join', moved >= 0 ? `pieces that depend on P${moved}` : 'pieces that depend on a moved point'],
+          rows: measured().map((m) => [
+            m.family.name,
+            m.pieces.length === 1 ? '1, degree 6' : `${m.pieces.length} cubics`,
+            m.through.length === n ? 'every point' : m.through.length === 0 ? 'none of the points' : pointNames(m.through),
+            m.joins.length === 0 ? 'no joins: one piece' : `${level('C', m.weakestC)}, ${level('G', m.weakestG)}`,
+            moved >= 0 ? `${piecesList(dependents(m))} (of ${m.pieces.length})` : 'drag a point',
+          ]),
+        }),
       },
-      notes: [
-        'Bézier pieces take the points in fours that share their ends: P0, P1, P2, P3 make the first piece and P3, P4, P5, P6 the second. ' +
-          'The curve reaches P0, P3 and P6; the points between only pull on it.',
-        'Interpolating curves (Lagrange, Catmull-Rom) pass through every point. Approximating ones (Bézier, B-spline) are pulled toward points they need not touch, and pay for it with control: ' +
-          'the B-spline gets C² joins, and Bézier handles set the tangents directly.',
-        'Catmull-Rom neighbours share a tangent, so their joins are C¹; B-spline neighbours also share the second derivative. Two Bézier pieces share only P3, ' +
-          'unless P2, P3, P4 line up (G¹) with P3 exactly halfway (C¹).',
-        'Local control: a Catmull-Rom or B-spline piece reads four neighbouring points, so one point reaches at most 4 pieces; a Bézier point belongs to one piece, or two where pieces meet. ' +
-          'The Lagrange polynomial depends on every point everywhere.',
-        'The lecture’s whole story in one picture: complicated curves are simple ones joined end to end. Three of these curves are chains of cubics, and a family decides only what neighbouring pieces share where they meet.',
-      ],
-    };
+    );
   },
 });
