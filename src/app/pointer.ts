@@ -49,6 +49,9 @@ export function writtenAfterLift<T>(write: (value: T) => void): (value: T) => vo
 /** How often a drag rewrites text that is read rather than watched: digits that change sixty times a second cannot be read. */
 export const READING_PACE_MS = 125;
 
+/** How long after a paced write falls due it waits for a frame to make it: a frame and a little. */
+const AT_REST_MS = 20;
+
 /** A writer at a reader's pace (writtenAtReadingPace). */
 export interface PacedWriter<T> {
   (value: T, now?: boolean): void;
@@ -59,7 +62,7 @@ export interface PacedWriter<T> {
 /**
  * A writer for text that is read rather than watched (a readout's digits, a badge's numbers, the
  * point table's fields): during a drag it writes at most once every READING_PACE_MS, the newest
- * value at the end of each interval and when the pointer lifts; with no pointer down, or with
+ * value after each interval (AT_REST_MS) and when the pointer lifts; with no pointer down, or with
  * `now`, it writes at once. `held` runs each time a value is held back (the table marks itself busy).
  */
 export function writtenAtReadingPace<T>(write: (value: T) => void, held?: () => void): PacedWriter<T> {
@@ -86,7 +89,9 @@ export function writtenAtReadingPace<T>(write: (value: T) => void, held?: () => 
     if (wait <= 0) return writeNow(value);
     pending = { value };
     held?.();
-    timer ||= window.setTimeout(writePending, wait);
+    // While the pointer moves, the next frame's render makes the write that falls due, with the
+    // rest of that frame's drawing; the timer makes it only for a pointer at rest.
+    timer ||= window.setTimeout(writePending, wait + AT_REST_MS);
     stopListening ??= onPointerLift(writePending);
   };
   return Object.assign(paced, { cancel });
