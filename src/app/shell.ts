@@ -204,6 +204,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   const checkOverflow = keepOverflowReachable(root);
   const waitingViews = views.map((entry) => ({
     ...entry,
+    read: viewDragPace(entry.name) === 'reading',
     refresh: () => {
       if (good && !entry.panel.hidden) entry.view.update(good.model, good.state);
     },
@@ -263,7 +264,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
       shown.forEach((entry, i) => {
         if (first && i > 0) belowFold ||= isBelowFold(entry.panel);
         if (first ? belowFold : dragging && waiting.isOffscreen(entry.panel)) waiting.wait(entry);
-        else if (dragging && viewDragPace(entry.name) === 'reading') read.push(entry);
+        else if (dragging && entry.read) read.push(entry);
         else waiting.show(entry);
       });
     rendering = true;

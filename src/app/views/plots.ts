@@ -308,8 +308,9 @@ function createNotes(root: HTMLElement) {
   // table keeps its cells while its headings and rows stay, and each badge and note keeps its nodes
   // (a note built anew each frame was styled and shaped anew: Drawing rebuilt its list every move).
   // A badge's detail writes its numbers on faces during a drag (liveText): the list of badges
-  // around it is not laid out again as B(0) = (0.5, −0.15) becomes (0.5, 0.3).
-  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; writeDetail: (text: string) => void }[] = [];
+  // around it is not laid out again as B(0) = (0.5, −0.15) becomes (0.5, 0.3). The shell already
+  // draws this view at a reader's pace during a drag, so the detail is written when drawn.
+  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; writeDetail: (text: string, now?: boolean) => void }[] = [];
   const writeTable = createTableWriter(table);
   return {
     update(model: LessonModel) {
@@ -334,7 +335,7 @@ function createNotes(root: HTMLElement) {
         setAttr(li, 'data-on', String(b.on));
         setText(label, b.label);
         setText(verdict, ` ${b.on ? '✓ holds' : '✗ broken'} `);
-        writeDetail(b.detail);
+        writeDetail(b.detail, true);
       });
       setText(warning, model.warning ?? '');
       setHidden(warning, !model.warning);
