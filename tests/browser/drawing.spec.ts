@@ -1,7 +1,7 @@
 import type { Page } from '@playwright/test';
 import { cubicCoefficients, flattenFunction, maxDeviation, pointAt, uniformParams } from '../../src/core';
 import { READING_PACE_MS } from '../../src/app/pointer';
-import { dragHandle, expect, openLesson, pressHandle, test } from './fixtures';
+import { dragHandle, expect, openLesson, pressHandle, stampWrites, test } from './fixtures';
 
 const readouts = (page: Page) => page.locator('[data-view="curve"] .readouts');
 
@@ -90,31 +90,14 @@ test.describe('Drawing a curve', () => {
   test('during a drag the status lines under the plot are written at a reader’s pace, and the newest at the lift', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'drawing');
-    // When each write to the status lines is made: an observer would hear a write made during a
-    // move only once the rest of that move's views have drawn, up to tens of ms later.
-    await readouts(page).evaluate((lines) => {
-      const w = window as unknown as { writes: number[] };
-      w.writes = [];
-      for (const [proto, name] of [[CharacterData.prototype, 'data'], [Node.prototype, 'textContent']] as const) {
-        const own = Object.getOwnPropertyDescriptor(proto, name)!;
-        Object.defineProperty(proto, name, {
-          ...own,
-          set(this: Node, value: string) {
-            if (lines.contains(this)) w.writes.push(performance.now());
-            own.set!.call(this, value);
-          },
-        });
-      }
-    });
+    const stamps = await stampWrites(page, '[data-view="curve"] .readouts');
     const before = await shown(page);
     const [x, y] = await pressHandle(page, 'p1');
     const moves = 40;
     for (let i = 1; i <= moves; i++) await page.mouse.move(x + 3 * i, y - 2 * i);
     await page.waitForTimeout(2 * READING_PACE_MS);
-    const writes = await page.evaluate(() => (window as unknown as { writes: number[] }).writes);
+    const [times = []] = await stamps();
     // The deviation changes with most moves: written each frame, its writes would be a frame apart.
-    // One write sets its lines within a few ms (a frame is 16 ms).
-    const times = writes.filter((t, i) => i === 0 || t - writes[i - 1]! > 5);
     expect(times.length).toBeGreaterThanOrEqual(2);
     const gaps = times.slice(1).map((t, k) => t - times[k]!);
     expect(Math.min(...gaps)).toBeGreaterThan(READING_PACE_MS - 10);

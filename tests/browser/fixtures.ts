@@ -132,6 +132,39 @@ export async function tablePoints(page: Page): Promise<number[][]> {
 }
 
 /**
+ * Stamps, from now on, when text is written inside each element that `selector` matches: once per
+ * task that writes there (one write sets several numbers and their faces), at its first text
+ * write. An observer would hear a write only once the rest of its task had run, up to tens of ms
+ * later, so its times would jitter by the work that followed. Returns a reader of the stamps, one
+ * list per element.
+ */
+export async function stampWrites(page: Page, selector: string): Promise<() => Promise<number[][]>> {
+  await page.evaluate((selector) => {
+    const roots = [...document.querySelectorAll(selector)];
+    const stamps: number[][] = roots.map(() => []);
+    const inTask = new Set<number>();
+    (window as unknown as { writeStamps: number[][] }).writeStamps = stamps;
+    for (const [proto, name] of [[CharacterData.prototype, 'data'], [Node.prototype, 'textContent'], [Node.prototype, 'nodeValue']] as const) {
+      const own = Object.getOwnPropertyDescriptor(proto, name)!;
+      Object.defineProperty(proto, name, {
+        ...own,
+        set(this: Node, value: string) {
+          roots.forEach((root, i) => {
+            if (inTask.has(i) || !root.contains(this)) return;
+            inTask.add(i);
+            stamps[i]!.push(performance.now());
+            // The task's script ends before its microtasks run: later writes in it are the same write.
+            queueMicrotask(() => inTask.delete(i));
+          });
+          own.set!.call(this, value);
+        },
+      });
+    }
+  }, selector);
+  return () => page.evaluate(() => (window as unknown as { writeStamps: number[][] }).writeStamps);
+}
+
+/**
  * In the page: how far a face (live-numbers.ts) stands from the unseen digits of `span`: the
  * largest of the gaps between their centres, their tops and their heights, in pixels.
  */
