@@ -119,7 +119,8 @@ const textStyle = (numbers: NumberStyle): TermStyle => ({
   monomial: (v, p) => (p === 1 ? v : `${v}^${p}`),
 });
 
-function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
+/** The polynomial's nonzero terms, highest power first, each after the first with its sign. */
+function polyTerms(p: ExactPoly, variable: string, style: TermStyle): string[] {
   const n = p.length - 1;
   const terms: string[] = [];
   p.forEach((c, i) => {
@@ -133,7 +134,11 @@ function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
     const sign = c.sign() < 0 ? '-' : '+';
     terms.push(terms.length === 0 ? (sign === '-' ? `-${body}` : body) : `${sign} ${body}`);
   });
-  return terms.length === 0 ? '0' : terms.join(' ');
+  return terms.length === 0 ? ['0'] : terms;
+}
+
+function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
+  return polyTerms(p, variable, style).join(' ');
 }
 
 /**
@@ -142,6 +147,14 @@ function formatPoly(p: ExactPoly, variable: string, style: TermStyle): string {
  */
 export function polyToTeX(p: ExactPoly, variable = 't', numbers: NumberStyle = 'fractions'): string {
   return formatPoly(p, variable, texStyle(numbers));
+}
+
+/**
+ * polyToTeX's terms, for setting a long polynomial on more than one line: `['3t^{3}', '- 5t^{2}',
+ * '+ t', '+ 3']`, each after the first with its sign (`['0']` for the zero polynomial).
+ */
+export function polyTermsTeX(p: ExactPoly, variable = 't', numbers: NumberStyle = 'fractions'): string[] {
+  return polyTerms(p, variable, texStyle(numbers));
 }
 
 /** Plain-text form for screen readers and text alternatives: `3t^3 - 5t^2 + t + 3`. */

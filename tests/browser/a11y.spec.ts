@@ -155,8 +155,10 @@ for (const colorScheme of SCHEMES) {
       void errors;
       await page.setViewportSize(SIZES.phone);
       await openLesson(page, 'lagrange');
-      // Six points: the aligned quintics of every coordinate, which no line break can narrow.
-      for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Add a point' }).click();
+      // A point far out: fractions of nine digits in every aligned row, which no line break can narrow.
+      const field = page.getByRole('textbox', { name: 'P0 (t = 0) x' });
+      await field.fill('-987654.321');
+      await field.press('Enter');
       const wide = page.locator('[data-view="equations"] .tex').last();
       await expect.poll(() => wide.evaluate((n) => n.scrollWidth > n.clientWidth)).toBe(true);
       await expect(wide).toHaveAttribute('tabindex', '0');

@@ -51,6 +51,14 @@ for (const size of PHONES) {
       expect(found).toEqual([]);
     });
 
+    test('Lagrange with six points, the most it builds step by step, shows all its maths inside its panels', async ({ page }) => {
+      await openLesson(page, 'lagrange');
+      for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Add a point' }).click();
+      await expect(page.locator('[data-view="equations"] .tex').filter({ hasText: 't5' })).not.toHaveCount(0);
+      await expect(page.locator('[aria-busy]')).toHaveCount(0);
+      expect(await overflowing(page)).toEqual([]);
+    });
+
     test('every exercise shows its question and answer fields inside the screen', async ({ page }) => {
       const found: string[] = [];
       for (const route of (await routesListed(page, 'exercises')).filter((r) => r.startsWith('exercises/'))) {

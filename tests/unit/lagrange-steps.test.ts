@@ -2,6 +2,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { lagrange } from '../../src/app/lessons/lagrange';
+import { defaultNodes, lagrangeExact, polyToTeX, rational } from '../../src/core';
 
 // Beyond six points the lesson evaluates in barycentric form and writes no steps.
 
@@ -22,6 +23,32 @@ describe('Lagrange steps', () => {
         for (const [i, n, v] of checks) expect(v, `L_${i}(${n})`).toBe(i === n ? '1' : '0');
       }),
       { numRuns: 40 },
+    );
+  });
+
+  it('"All coordinates" sets each polynomial in rows of at most four terms that read, joined, as the polynomial', () => {
+    fc.assert(
+      fc.property(fc.array(fc.array(fc.integer({ min: -40, max: 40 }), { minLength: 3, maxLength: 3 }), { minLength: 2, maxLength: 6 }), (raw) => {
+        const points = raw.map((p) => p.map((v) => v / 4));
+        const tex = lagrange.derive({ ...lagrange.initial(), points }).equations!.find((e) => e.label === 'All coordinates')!.tex;
+        const rows = tex.replace(/^\\begin\{aligned\} | \\end\{aligned\}$/g, '').split(' \\\\ ');
+        const axes: string[][] = [];
+        for (const row of rows) {
+          const start = /^([xyz])\(t\) &= (.*)$/.exec(row);
+          if (start) axes.push([start[2]!]);
+          else axes.at(-1)!.push(/^&\\quad \{\} (.*)$/.exec(row)![1]!);
+        }
+        expect(axes).toHaveLength(3);
+        axes.forEach((axisRows, k) => {
+          const polynomial = polyToTeX(lagrangeExact(points.map((p) => rational(p[k]!)), defaultNodes(points.length)));
+          expect(axisRows.join(' ')).toBe(polynomial);
+          const terms = axisRows.map((row) => row.replace(/^[+-] /, '').split(/ [+-] /).length);
+          expect(Math.max(...terms)).toBeLessThanOrEqual(4);
+          // Rows of about equal length: no row holds two terms more than another.
+          expect(Math.max(...terms) - Math.min(...terms)).toBeLessThanOrEqual(1);
+        });
+      }),
+      { numRuns: 60 },
     );
   });
 

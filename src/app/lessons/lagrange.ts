@@ -8,6 +8,7 @@ import {
   lagrangeBasisExact,
   lagrangeExact,
   lebesgueConstant,
+  polyTermsTeX,
   polyToTeX,
   polyToText,
   rescalePoly,
@@ -77,6 +78,21 @@ function stepsTeX(values: readonly Rational[], nodes: readonly number[], basis: 
   const sum = values.map((v, i) => `${fractionTeX(v.toString())}\\,${geometryTeX(i % 4, `L_{${i}}(t)`)}`).join(' + ').replace(/\+ -/g, '- ');
   steps.push({ label: `Step ${basis.length + 1}`, tex: `\\text{Step ${basis.length + 1}: }\\allowbreak ${axis}(t) = ${sum} = {${polyToTeX(lagrangeExact(values, nodes))}}` });
   return steps;
+}
+
+/** Terms on one row of "All coordinates": the six of a quintic with fractions are wider than a phone. */
+const TERMS_PER_ROW = 4;
+
+/** `x(t) &= …` for an aligned block, a long polynomial going on in rows of about equal length. */
+function coordinateRowsTeX(axis: string, p: readonly Rational[]): string {
+  const terms = polyTermsTeX(p);
+  const rows = Math.ceil(terms.length / TERMS_PER_ROW);
+  const perRow = Math.ceil(terms.length / rows);
+  return Array.from({ length: rows }, (_, r) => {
+    const row = terms.slice(r * perRow, (r + 1) * perRow).join(' ');
+    // A row that goes on is set in from the sign of equality, its leading sign a binary one.
+    return r === 0 ? `${axis}(t) &= ${row}` : `&\\quad {} ${row}`;
+  }).join(' \\\\ ');
 }
 
 function basisBlending(basis: readonly Rational[][], nodes: readonly number[], t: number): BlendingModel {
@@ -170,7 +186,7 @@ function exactCurve(state: LessonState): CurveParts {
   const segment = coefficients.map((p) => rescalePoly(p, 0, last));
   const k = axisIndex(state);
   const basis = lagrangeBasisExact(nodes);
-  const all = AXIS_NAMES.map((a, j) => `${a}(t) &= ${polyToTeX(exact[j]!)}`).join(' \\\\ ');
+  const all = AXIS_NAMES.map((a, j) => coordinateRowsTeX(a, exact[j]!)).join(' \\\\ ');
   return {
     shape: { id: 'curve', segments: [segment], role: 'main' },
     marker: { point: pointAt(coefficients, state.t), tangent: derivativeAt(coefficients, state.t) },
