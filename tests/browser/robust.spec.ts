@@ -3,7 +3,8 @@
 // fast-check runs, so a failure reproduces.
 import fc from 'fast-check';
 import { cubicCoefficientsExact } from '../../src/core';
-import { expect, openLesson, shownCoefficients, test } from './fixtures';
+import { expect, openLesson, shownCoefficients, tablePoints, test } from './fixtures';
+import { formatPoint } from '../../src/app/format';
 import type { Page } from '@playwright/test';
 
 const SEED = 1214;
@@ -89,6 +90,25 @@ test.describe('extreme but valid input', () => {
     await page.goto(linkTo('bezier', [[[2, 2], [2, 2], [2, 2], [2, 2]], 0.5, { showHull: true, showConstruction: true, transform: 'rotate' }]));
     await expect(page.locator('[data-badge="Inside the convex hull"]')).toHaveAttribute('data-on', 'true');
     await expectSane(page);
+  });
+
+  test('knots of full multiplicity and beyond: the curve starts and ends where the repeated knots pin it', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'bspline');
+    await page.locator('[data-option="general"]').check();
+    const points = await tablePoints(page);
+    const field = page.locator('[data-option="knots"]');
+    const readouts = page.locator('[data-view="curve"] .readouts');
+    // Cubic: a knot repeated p + 1 = 4 times pins the curve to a control point; the domain ends at
+    // the knot 1 of full multiplicity, so the curve is p0…p3's Bézier. Seven zeros leave the first
+    // three basis functions no span at all: the curve starts at p3.
+    for (const [knots, first, last] of [['0 0 0 0 1 1 1 1 4 4 4', 0, 3], ['0 0 0 0 0 0 0 4 4 4 4', 3, 6]] as const) {
+      await field.fill(knots);
+      await field.press('Enter');
+      await expect(readouts).toContainText(`Starts at ${formatPoint(points[first]!)}, ends at ${formatPoint(points[last]!)}`);
+      await expect(page.locator('.field-error')).toHaveCount(0);
+      await expectSane(page);
+    }
   });
 
   test('200 Catmull-Rom points', async ({ page, errors }) => {
