@@ -24,7 +24,8 @@ type Incoming = { type: 'spline-lab:set-state'; state: unknown } | { type: 'spli
 function readMessage(data: unknown): Incoming | null {
   if (typeof data !== 'object' || data === null) return null;
   const m = data as Record<string, unknown>;
-  if (m.type === `${PREFIX}set-state` && typeof m.state === 'object' && m.state !== null) return { type: `${PREFIX}set-state`, state: m.state };
+  // Any set-state is answered: with the new state, or with an error saying what did not fit.
+  if (m.type === `${PREFIX}set-state`) return { type: `${PREFIX}set-state`, state: m.state };
   if (m.type === `${PREFIX}get-state` && (typeof m.id === 'string' || typeof m.id === 'number') && String(m.id).length <= 200) return { type: `${PREFIX}get-state`, id: m.id };
   return null;
 }
@@ -86,8 +87,8 @@ function mountEmbed(app: HTMLElement, lesson: LessonDefinition, route: Route, on
     if (!m) return;
     if (m.type === `${PREFIX}set-state`) {
       const state = sanitizeState(lesson, m.state);
-      if (state) mounted.store.set(state);
-      else post({ type: `${PREFIX}error`, message: 'set-state was ignored: the state does not fit this lesson.' });
+      if (typeof state === 'string') post({ type: `${PREFIX}error`, message: `set-state was ignored: the state does not fit this lesson. ${state}` });
+      else mounted.store.set(state);
       return;
     }
     const state = mounted.store.state;

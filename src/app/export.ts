@@ -74,7 +74,8 @@ export function readStateFile(lesson: LessonDefinition, text: string): LessonSta
     const file = JSON.parse(text) as { app?: unknown; version?: unknown; lesson?: unknown; state?: unknown };
     if (file.app !== 'spline-lab' || file.version !== 1) return 'This is not a Spline Lab state file (or it comes from another version).';
     if (file.lesson !== lesson.id) return `This file is for the lesson “${String(file.lesson).slice(0, 40)}”, not “${lesson.id}”.`;
-    return sanitizeState(lesson, file.state) ?? 'The state in this file does not fit this lesson.';
+    const state = sanitizeState(lesson, file.state);
+    return typeof state === 'string' ? `The state in this file does not fit this lesson. ${state}` : state;
   } catch {
     return 'This file is not valid JSON.';
   }

@@ -12,26 +12,34 @@ function storage(): Storage | null {
   }
 }
 
+/** The most points a link, file or message may bring: no lesson takes more than 200. */
+const MAX_POINTS_READ = 1000;
+
 /**
- * Whether `value` has the shape of the lesson's own state: same number of points with the
- * same dimension, finite numbers, the same option keys with the same types, t in range.
+ * `value` as a state of the lesson, if it has the lesson's shape: points of the same dimension,
+ * as many as the lesson takes, finite numbers, the same option keys with the same types, and
+ * whatever the lesson itself requires (validate). Otherwise a sentence saying what does not
+ * fit, for the notice or message that refuses it.
  */
-export function sanitizeState(lesson: LessonDefinition, value: unknown): LessonState | null {
+export function sanitizeState(lesson: LessonDefinition, value: unknown): LessonState | string {
   const base = lesson.initial();
-  if (typeof value !== 'object' || value === null) return null;
-  const v = value as Partial<LessonState>;
-  if (!Array.isArray(v.points) || typeof v.t !== 'number' || !Number.isFinite(v.t) || typeof v.options !== 'object' || v.options === null) return null;
+  const v = (typeof value === 'object' && value !== null ? value : {}) as Partial<LessonState>;
+  if (!Array.isArray(v.points) || typeof v.t !== 'number' || !Number.isFinite(v.t) || typeof v.options !== 'object' || v.options === null) {
+    return 'It is not a lesson state: it needs points, a finite t and options.';
+  }
   const dim = base.points[0]?.length ?? 2;
-  if (v.points.length > 1000) return null;
-  const points = v.points.map((p) => (Array.isArray(p) && p.length === dim && p.every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= MAX_COORDINATE) ? [...p] : null));
-  if (points.some((p) => p === null)) return null;
+  if (v.points.length > MAX_POINTS_READ) return `It has ${v.points.length} points; at most ${MAX_POINTS_READ} are read.`;
+  const bad = v.points.findIndex((p) => !(Array.isArray(p) && p.length === dim && p.every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= MAX_COORDINATE)));
+  if (bad >= 0) return `Point ${bad + 1} is not ${dim} finite numbers within ±${MAX_COORDINATE.toExponential().replace('e+', 'e')}.`;
   const options: LessonState['options'] = {};
   for (const [key, def] of Object.entries(base.options)) {
     const got = (v.options as Record<string, unknown>)[key];
     options[key] = typeof got === typeof def && (typeof got !== 'number' || Number.isFinite(got)) ? (got as typeof def) : def;
   }
-  const state: LessonState = { points: points as number[][], t: Math.min(Math.max(v.t, 0), 1e6), options };
-  return checkPointCount(lesson, state) || lesson.validate?.(state) ? null : state;
+  const state: LessonState = { points: v.points.map((p) => [...(p as number[])]), t: Math.min(Math.max(v.t, 0), 1e6), options };
+  const count = checkPointCount(lesson, state);
+  if (count) return `It has ${state.points.length} points. ${count}`;
+  return lesson.validate?.(state) ?? state;
 }
 
 export function loadState(lesson: LessonDefinition): { state: LessonState; notice?: string } {
@@ -39,7 +47,7 @@ export function loadState(lesson: LessonDefinition): { state: LessonState; notic
   if (!raw) return { state: lesson.initial() };
   try {
     const state = sanitizeState(lesson, JSON.parse(raw));
-    if (state) return { state };
+    if (typeof state !== 'string') return { state };
   } catch {
     // fall through to the reset below
   }

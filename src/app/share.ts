@@ -35,7 +35,8 @@ export function decodeState(lesson: LessonDefinition, text: string): Decoded {
     if (Array.isArray(parsed) && parsed.length === 3) {
       const [points, t, options] = parsed as [unknown, unknown, unknown];
       const state = sanitizeState(lesson, { points, t, options });
-      if (state) return { state };
+      if (typeof state === 'string') return { notice: `The lesson state in this link does not fit this lesson. ${state} The lesson opens with its own numbers.` };
+      return { state };
     }
   } catch {
     // fall through: malformed base64 or JSON

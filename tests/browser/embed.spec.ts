@@ -5,7 +5,7 @@ import { expect, test } from './fixtures';
 const appOrigin = (baseURL: string) => new URL(baseURL).origin;
 const hostOrigin = (baseURL: string) => appOrigin(baseURL).replace('127.0.0.1', 'localhost');
 
-type Event = { origin: string; data: { type: string; lesson?: string; height?: number; derived?: { coefficients?: Record<string, string[]> } } };
+type Event = { origin: string; data: { type: string; lesson?: string; height?: number; message?: string; derived?: { coefficients?: Record<string, string[]> } } };
 
 test.describe('embedding in a course page', () => {
   test('a host on another origin gets ready, resizes, sets and reads state', async ({ page, baseURL, errors }) => {
@@ -60,6 +60,11 @@ test.describe('embedding in a course page', () => {
     await page.waitForTimeout(300);
     await expect(frame.locator('td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
     await expect(frame.locator('img')).toHaveCount(0);
+    // Each refused set-state tells the host what did not fit.
+    const refused = 'set-state was ignored: the state does not fit this lesson.';
+    const notAState = `${refused} It is not a lesson state: it needs points, a finite t and options.`;
+    await expect.poll(() => page.evaluate(() => (window as unknown as { splineLabEvents: Event[] }).splineLabEvents.filter((e) => e.data.type === 'spline-lab:error').map((e) => e.data.message)))
+      .toEqual([notAState, notAState, `${refused} Point 1 is not 2 finite numbers within ±1e9.`]);
   });
 
   test('the custom element renders inside a shadow root, untouched by hostile host CSS', async ({ page, errors }) => {

@@ -138,6 +138,14 @@ test.describe('shareable state', () => {
     await expect(other.locator('[data-view="coefficients"] td[data-axis="y"][data-coef="a"]')).toHaveAttribute('data-value', '-3/4');
   });
 
+  test('a link with another number of points says what it has and what the lesson takes', async ({ page, errors }) => {
+    void errors;
+    const points = [[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]];
+    await page.goto(`./#/hermite?s=v1.${Buffer.from(JSON.stringify([points, 0, {}])).toString('base64url')}`);
+    await expect(page.locator('[data-role="status"]')).toHaveText('The lesson state in this link does not fit this lesson. It has 5 points. This lesson has exactly 4 points. The lesson opens with its own numbers.');
+    await expect(page.locator('[data-view="coefficients"] td[data-axis="x"][data-coef="b"]')).toHaveAttribute('data-value', '-5');
+  });
+
   for (const [name, bad] of [
     ['an unknown version', 'v9.AAAA'],
     ['malformed base64', 'v1.%%%'],

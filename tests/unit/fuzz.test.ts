@@ -49,7 +49,8 @@ describe('fuzz: links and stored state', () => {
     fc.assert(
       fc.property(lesson, fc.oneof(fc.jsonValue(), fc.anything()), (l, value) => {
         const state = sanitizeState(l, value);
-        if (state) expect(isFiniteState(state)).toBe(true);
+        if (typeof state === 'string') expect(state).toMatch(/^[A-Z].*\.$/);
+        else expect(isFiniteState(state)).toBe(true);
       }),
       { numRuns: 1000 },
     );
@@ -61,10 +62,21 @@ describe('fuzz: links and stored state', () => {
         const s = l.initial();
         const row = k % s.points.length;
         s.points[row]![0] = junk as number;
-        expect(sanitizeState(l, s)).toBeNull();
+        expect(sanitizeState(l, s)).toBe(`Point ${row + 1} is not ${s.points[0]!.length} finite numbers within ±1e9.`);
       }),
       { numRuns: 300 },
     );
+  });
+
+  it('a state with another number of points is refused, saying how many it has and how many the lesson takes', () => {
+    for (const l of lessons) {
+      const s = l.initial();
+      const decoded = decodeState(l, encodeState({ ...s, points: [...s.points, ...s.points, ...s.points] }));
+      const n = 3 * s.points.length;
+      const [min, max] = l.pointRange ?? [s.points.length, s.points.length];
+      if (n <= max) continue;
+      expect(decoded).toEqual({ notice: `The lesson state in this link does not fit this lesson. It has ${n} points. ${min === max ? `This lesson has exactly ${min} points.` : `Use ${min} to ${max} points.`} The lesson opens with its own numbers.` });
+    }
   });
 
   it('every lesson’s own state round-trips through a link', () => {
