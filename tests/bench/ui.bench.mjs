@@ -8,7 +8,8 @@
 //
 // Env: DIST (build folder; default a temporary one, removed afterwards), PORT (default: any
 // free port), ROUNDS (measured drags per page, default 3), LOADS (cold loads per page, default 7),
-// ONLY (comma-separated page names).
+// ONLY (comma-separated page names), PRIMER_DIR (a local rebuild of the Primer's cubic sketch, see
+// README.md: measured as a reference row, and the embed's budget becomes its figure).
 import { chromium } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
 import { createServer } from 'node:http';
@@ -34,8 +35,11 @@ const WARMUP_MOVES = 40;
 const LOADS = Math.max(1, Number(process.env.LOADS ?? 7));
 const DROPPED_FRAME_MS = 20;
 
-/** The reference: the Primer's cubic Bézier sketch, measured the same way. */
+/** The reference: the Primer's cubic Bézier sketch, measured the same way (the issue's figures). */
 const PRIMER = { msPerMove: 0.45, kb: 284, requests: 42, loadMs: 1000 };
+/** A local rebuild of that sketch (README.md, "The Primer on this machine"): its folder and page. */
+const primerDir = process.env.PRIMER_DIR ? resolve(process.env.PRIMER_DIR) : null;
+const PRIMER_PAGE = process.env.PRIMER_PAGE ?? 'cubic.html';
 const BUDGET = { lessonMsPerMove: 1.5, embedMsPerMove: 0.5, kb: 250, requests: 10, interactiveMs: 300 };
 /** The lessons where the curve, matrices, coefficients and blending plot all follow the drag. */
 const HEAVIEST = ['hermite', 'catmull-rom', 'bezier'];
@@ -90,6 +94,13 @@ const server = createServer((req, res) => {
   if (FLOOR_FILES.has(rel)) {
     res.writeHead(200, { 'content-type': TYPES[extname(rel)], 'cache-control': 'no-store' });
     res.end(readFileSync(join(here, rel.slice(1))));
+    return;
+  }
+  if (primerDir && rel.startsWith('/primer/')) {
+    const file = normalize(join(primerDir, rel.slice('/primer/'.length)));
+    if (!file.startsWith(primerDir) || !statSync(file, { throwIfNoEntry: false })?.isFile()) return res.writeHead(404).end();
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    res.end(readFileSync(file));
     return;
   }
   if (rel === '/blank.html') {
@@ -311,6 +322,38 @@ async function measureFloor() {
   return { ...measured, interactiveMs: median(loads) };
 }
 
+/**
+ * The Primer's cubic sketch, rebuilt locally (PRIMER_DIR), dragged as the embed is: its first
+ * control point, which its own API places on the canvas. Null without a rebuild. The drag must
+ * move the point, or the figure would be of a page that did nothing.
+ */
+async function measurePrimer() {
+  if (!primerDir) return null;
+  const tab = await browser.newPage({ viewport: LAPTOP });
+  await tab.goto(`${base}primer/${PRIMER_PAGE}`);
+  await tab.waitForFunction(() => document.querySelector('graphics-element')?.apiInstance?.movable?.length > 0);
+  await tab.waitForTimeout(300);
+  const point = () => tab.evaluate(() => {
+    const sketch = document.querySelector('graphics-element');
+    const canvas = sketch.shadowRoot.querySelector('canvas');
+    const p = sketch.apiInstance.movable[0];
+    return [canvas.offsetLeft + p.x - scrollX, canvas.offsetTop + p.y - scrollY];
+  });
+  const [x0, y0] = await point();
+  const cdp = await tab.context().newCDPSession(tab);
+  await cdp.send('Performance.enable');
+  await tab.mouse.move(x0, y0);
+  await tab.mouse.down();
+  for (const [x, y] of dragPath(x0, y0, WARMUP_MOVES)) await tab.mouse.move(x, y);
+  const measured = await measureRounds(tab, cdp, dragPath(x0, y0, MOVES));
+  await tab.mouse.move(x0 + 40, y0 + 15);
+  const [x1, y1] = await point();
+  await tab.mouse.up();
+  await tab.close();
+  if (Math.hypot(x1 - x0 - 40, y1 - y0 - 15) > 2) throw new Error(`the Primer's point did not follow the drag (${x1 - x0}, ${y1 - y0} for 40, 15)`);
+  return measured;
+}
+
 async function measurePage(page) {
   const loads = [];
   for (let i = 0; i < LOADS; i++) {
@@ -368,6 +411,7 @@ try {
   console.log(`${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} at the start\n`);
   const blank = await measureBlank();
   const floor = await measureFloor();
+  const primer = await measurePrimer();
   const results = [];
   for (const page of pages) {
     process.stdout.write(`  ${page.name} …`);
@@ -393,6 +437,9 @@ try {
   };
   const empty = referenceRow('(empty page)', blank);
   const floorRow = referenceRow('(svg floor)', floor);
+  const primerRow = primer && referenceRow('(Primer, local)', primer);
+  /** The embed's budget: the Primer as measured here when it was, else the issue's figure. */
+  const embedBudget = primerRow ? { ms: primerRow.work, of: 'the Primer measured here' } : { ms: BUDGET.embedMsPerMove, of: `the issue's figure; Primer ${PRIMER.msPerMove}` };
   for (const r of results) {
     console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), paintedText(r), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
@@ -400,7 +447,7 @@ try {
   const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
   if (heavy) console.log(`\nHeaviest of ${HEAVIEST.join(', ')} at either size: ${heavy.name}, ${fmt(heavy.work)} ms/move (${fmt(atCpu(heavy))} at cpu).`);
   console.log(`The empty page is the floor: the browser's own cost of a pointer move (task ${fmt(empty.task)} ms), reported, not budgeted.`);
-  console.log(`The svg floor is the embed's DOM changes made by hand on a bare page (svg-floor.html): ${fmt(floorRow.work)} ms/move, ${fmt(floorRow.work / PRIMER.msPerMove)}× the Primer, which draws on a canvas.`);
+  console.log(`The svg floor is the embed's DOM changes made by hand on a bare page (svg-floor.html): ${fmt(floorRow.work)} ms/move, ${fmt(floorRow.work / (primerRow?.work ?? PRIMER.msPerMove))}× the Primer${primerRow ? ' measured here' : ''}, which draws on a canvas.`);
   console.log(`That bare page is interactive at ${fmt(floor.interactiveMs, 0)} ms: opening any page costs that here, and a lesson's interactive time above it is the lesson's.`);
 
   console.log('\nBudgets');
@@ -411,7 +458,7 @@ try {
   };
   for (const r of results) {
     if (r.kind === 'embed') {
-      check(`${r.name} page work`, r.work <= BUDGET.embedMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.embedMsPerMove} (Primer ${PRIMER.msPerMove}: ratio ${fmt(r.work / PRIMER.msPerMove)}×)`);
+      check(`${r.name} page work`, r.work <= embedBudget.ms, `${fmt(r.work)} ms/move ≤ ${fmt(embedBudget.ms)} (${embedBudget.of}): ratio ${fmt(r.work / embedBudget.ms)}×`);
     } else {
       const tag = HEAVIEST.includes(r.lesson) ? ' (heaviest)' : '';
       check(`${r.name}${tag} page work`, r.work <= BUDGET.lessonMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.lessonMsPerMove} (ratio to Primer ${fmt(r.work / PRIMER.msPerMove)}×)`);
