@@ -33,4 +33,9 @@ test('the curve exports as a standalone SVG and a 2x PNG; the state saves to JSO
   await page.locator('[data-role="load-state"]').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"app":"other"}') });
   await expect(page.locator('[data-role="status"]')).toContainText('not a Spline Lab state file');
   await expect(field).toHaveValue('2.5');
+  // A Hermite file whose point is not finite numbers: the message says which.
+  const broken = { ...saved, state: { ...saved.state, points: [saved.state.points[0], ['1e999', 1], ...saved.state.points.slice(2)] } };
+  await page.locator('[data-role="load-state"]').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(broken)) });
+  await expect(page.locator('[data-role="status"]')).toContainText('The state in this file does not fit this lesson. Point 2 is not 2 finite numbers within ±1e9.');
+  await expect(field).toHaveValue('2.5');
 });
