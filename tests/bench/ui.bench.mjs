@@ -347,6 +347,7 @@ async function measurePrimer() {
   for (const [x, y] of dragPath(x0, y0, WARMUP_MOVES)) await tab.mouse.move(x, y);
   const measured = await measureRounds(tab, cdp, dragPath(x0, y0, MOVES));
   await tab.mouse.move(x0 + 40, y0 + 15);
+  await tab.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   const [x1, y1] = await point();
   await tab.mouse.up();
   await tab.close();
@@ -438,7 +439,9 @@ try {
   const empty = referenceRow('(empty page)', blank);
   const floorRow = referenceRow('(svg floor)', floor);
   const primerRow = primer && referenceRow('(Primer, local)', primer);
-  /** The embed's budget: the Primer as measured here when it was, else the issue's figure. */
+  /** The Primer's work per move for the ratios: as measured here when it was, else the issue's figure. */
+  const primerMs = primerRow?.work ?? PRIMER.msPerMove;
+  /** The embed's budget: "no more than the reference", the Primer as measured here when it was. */
   const embedBudget = primerRow ? { ms: primerRow.work, of: 'the Primer measured here' } : { ms: BUDGET.embedMsPerMove, of: `the issue's figure; Primer ${PRIMER.msPerMove}` };
   for (const r of results) {
     console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), paintedText(r), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
@@ -447,7 +450,7 @@ try {
   const heavy = results.filter((r) => r.kind === 'lesson' && HEAVIEST.includes(r.lesson)).sort((a, b) => b.work - a.work)[0];
   if (heavy) console.log(`\nHeaviest of ${HEAVIEST.join(', ')} at either size: ${heavy.name}, ${fmt(heavy.work)} ms/move (${fmt(atCpu(heavy))} at cpu).`);
   console.log(`The empty page is the floor: the browser's own cost of a pointer move (task ${fmt(empty.task)} ms), reported, not budgeted.`);
-  console.log(`The svg floor is the embed's DOM changes made by hand on a bare page (svg-floor.html): ${fmt(floorRow.work)} ms/move, ${fmt(floorRow.work / (primerRow?.work ?? PRIMER.msPerMove))}× the Primer${primerRow ? ' measured here' : ''}, which draws on a canvas.`);
+  console.log(`The svg floor is the embed's DOM changes made by hand on a bare page (svg-floor.html): ${fmt(floorRow.work)} ms/move, ${fmt(floorRow.work / primerMs)}× the Primer${primerRow ? ' measured here' : ''}, which draws on a canvas.`);
   console.log(`That bare page is interactive at ${fmt(floor.interactiveMs, 0)} ms: opening any page costs that here, and a lesson's interactive time above it is the lesson's.`);
 
   console.log('\nBudgets');
@@ -461,7 +464,7 @@ try {
       check(`${r.name} page work`, r.work <= embedBudget.ms, `${fmt(r.work)} ms/move ≤ ${fmt(embedBudget.ms)} (${embedBudget.of}): ratio ${fmt(r.work / embedBudget.ms)}×`);
     } else {
       const tag = HEAVIEST.includes(r.lesson) ? ' (heaviest)' : '';
-      check(`${r.name}${tag} page work`, r.work <= BUDGET.lessonMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.lessonMsPerMove} (ratio to Primer ${fmt(r.work / PRIMER.msPerMove)}×)`);
+      check(`${r.name}${tag} page work`, r.work <= BUDGET.lessonMsPerMove, `${fmt(r.work)} ms/move ≤ ${BUDGET.lessonMsPerMove} (ratio to Primer ${fmt(r.work / primerMs)}×${primerRow ? ', measured here' : ''})`);
     }
     check(`${r.name} dropped frames`, r.dropped === 0, `${r.dropped} frame intervals > ${DROPPED_FRAME_MS} ms (worst ${fmt(r.worstFrameMs, 1)} ms)`);
     check(`${r.name} first load`, r.kb <= BUDGET.kb && r.requests <= BUDGET.requests, `${fmt(r.kb, 1)} KB gzip in ${r.requests} requests ≤ ${BUDGET.kb} KB in ${BUDGET.requests} (Primer ${PRIMER.kb} KB / ${PRIMER.requests}: ratio ${fmt(r.kb / PRIMER.kb)}× bytes, ${fmt(r.requests / PRIMER.requests)}× requests)`);

@@ -68,14 +68,13 @@ describe('fuzz: links and stored state', () => {
     );
   });
 
-  it('a state with another number of points is refused, saying how many it has and how many the lesson takes', () => {
+  it('a state with one point more than the lesson takes is refused, saying how many it has and how many the lesson takes', () => {
     for (const l of lessons) {
       const s = l.initial();
-      const decoded = decodeState(l, encodeState({ ...s, points: [...s.points, ...s.points, ...s.points] }));
-      const n = 3 * s.points.length;
       const [min, max] = l.pointRange ?? [s.points.length, s.points.length];
-      if (n <= max) continue;
-      expect(decoded).toEqual({ notice: `The lesson state in this link does not fit this lesson. It has ${n} points. ${min === max ? `This lesson has exactly ${min} points.` : `Use ${min} to ${max} points.`} The lesson opens with its own numbers.` });
+      const points = Array.from({ length: max + 1 }, (_, i) => s.points[i % s.points.length]!);
+      const takes = min === max ? `This lesson has exactly ${min} points.` : `Use ${min} to ${max} points.`;
+      expect(decodeState(l, encodeState({ ...s, points }))).toEqual({ notice: `The lesson state in this link does not fit this lesson. It has ${max + 1} points. ${takes} The lesson opens with its own numbers.` });
     }
   });
 
