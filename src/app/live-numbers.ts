@@ -1,4 +1,4 @@
-import { isPointerDown, onPointerLift, writtenAtReadingPace } from './pointer';
+import { isPointerDown, onPointerLift } from './pointer';
 import { el, setText } from './views/registry';
 
 /**
@@ -125,37 +125,30 @@ const NUMBER = /-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/g;
 /**
  * A writer of plain text into `into` (inside a `.live-numbers` block) that keeps its words and
  * writes only its numbers, each by setNumber: while the words stay, a drag changes numbers on
- * faces and the line around them is not laid out again. New words build the text anew. With
- * `now`, the numbers are written at once too (a caller that paces its writes itself).
+ * faces and the line around them is not laid out again. New words build the text anew. Its
+ * callers pace their writes during a drag (the curve view's text, the shell's read views).
  */
-export function liveText(into: HTMLElement): (text: string, now?: boolean) => void {
+export function liveText(into: HTMLElement): (text: string) => void {
   let words: string | null = null;
   let numbers: HTMLElement[] = [];
   /** What each number last showed: one that did not change is not written, and gets no face. */
   let shown: string[] = [];
-  // During a drag the numbers change at a reader's pace: each one written is laid out again
-  // (a tenth of the lone-curve embed's work per move went on its readout's two numbers).
-  const writeNumbers = writtenAtReadingPace((values: string[]) =>
-    values.forEach((value, i) => {
-      if (shown[i] === value) return;
-      shown[i] = value;
-      setNumber(numbers[i]!, value);
-    }),
-  );
-  return (text, now = false) => {
+  return (text) => {
     const values = text.match(NUMBER) ?? [];
     const between = text.split(NUMBER);
     const key = between.join('\u0000');
-    const fresh = key !== words;
-    if (fresh) {
+    if (key !== words) {
       words = key;
       dropFaces(into);
       numbers = values.map(() => el('span'));
       shown = [];
       into.replaceChildren(...between.flatMap((w, i) => [...(w ? [w] : []), ...(numbers[i] ? [numbers[i]] : [])]));
     }
-    // New words come with their numbers at once: a badge that turns from "holds" to "fails" says so in that frame.
-    writeNumbers(values, now || fresh);
+    values.forEach((value, i) => {
+      if (shown[i] === value) return;
+      shown[i] = value;
+      setNumber(numbers[i]!, value);
+    });
   };
 }
 

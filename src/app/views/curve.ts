@@ -363,7 +363,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   function drawTReadout(scene: CurveScene, t: number) {
     const marker = scene.marker;
     const point = marker ? ` · ${marker.label} = (${marker.point.map((x) => formatNumber(x)).join(', ')}) · arrow: velocity ÷ 3` : '';
-    writeTReadout(`t = ${formatNumber(t, 2)}${point}`, true);
+    writeTReadout(`t = ${formatNumber(t, 2)}${point}`);
   }
 
   /** A table row takes the colour of the handle it edits (its row index if none). */

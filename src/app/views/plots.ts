@@ -310,7 +310,7 @@ function createNotes(root: HTMLElement) {
   // A badge's detail writes its numbers on faces during a drag (liveText): the list of badges
   // around it is not laid out again as B(0) = (0.5, −0.15) becomes (0.5, 0.3). The shell already
   // draws this view at a reader's pace during a drag, so the detail is written when drawn.
-  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; writeDetail: (text: string, now?: boolean) => void }[] = [];
+  const badgeNodes: { li: HTMLLIElement; label: HTMLElement; verdict: Text; writeDetail: (text: string) => void }[] = [];
   const writeTable = createTableWriter(table);
   return {
     update(model: LessonModel) {
@@ -335,7 +335,7 @@ function createNotes(root: HTMLElement) {
         setAttr(li, 'data-on', String(b.on));
         setText(label, b.label);
         setText(verdict, ` ${b.on ? '✓ holds' : '✗ broken'} `);
-        writeDetail(b.detail, true);
+        writeDetail(b.detail);
       });
       setText(warning, model.warning ?? '');
       setHidden(warning, !model.warning);
