@@ -285,22 +285,29 @@ async function measureBlank() {
   return measured;
 }
 
-/** Measured drags of the curve view's first handle (measureRounds), after a warm-up drag. */
-async function dragFirstHandle(tab) {
+/**
+ * Measured drags from (x0, y0) (measureRounds), after a warm-up drag; `beforeLift` runs with
+ * the pointer still down, after the measured rounds.
+ */
+async function dragFrom(tab, x0, y0, beforeLift = async () => {}) {
   const cdp = await tab.context().newCDPSession(tab);
   await cdp.send('Performance.enable');
-  const dot = tab.locator('[data-view="curve"] .handle .handle-dot').first();
-  await dot.scrollIntoViewIfNeeded();
-  const box = await dot.boundingBox();
-  const x0 = box.x + box.width / 2;
-  const y0 = box.y + box.height / 2;
   await tab.mouse.move(x0, y0);
   await tab.mouse.down();
   // A short warm-up drag, so the measured rounds see compiled code as a student's second move does.
   for (const [x, y] of dragPath(x0, y0, WARMUP_MOVES)) await tab.mouse.move(x, y);
   const measured = await measureRounds(tab, cdp, dragPath(x0, y0, MOVES));
+  await beforeLift();
   await tab.mouse.up();
   return measured;
+}
+
+/** Measured drags of the curve view's first handle (dragFrom). */
+async function dragFirstHandle(tab) {
+  const dot = tab.locator('[data-view="curve"] .handle .handle-dot').first();
+  await dot.scrollIntoViewIfNeeded();
+  const box = await dot.boundingBox();
+  return dragFrom(tab, box.x + box.width / 2, box.y + box.height / 2);
 }
 
 /**
@@ -340,18 +347,15 @@ async function measurePrimer() {
     return [canvas.offsetLeft + p.x - scrollX, canvas.offsetTop + p.y - scrollY];
   });
   const [x0, y0] = await point();
-  const cdp = await tab.context().newCDPSession(tab);
-  await cdp.send('Performance.enable');
-  await tab.mouse.move(x0, y0);
-  await tab.mouse.down();
-  for (const [x, y] of dragPath(x0, y0, WARMUP_MOVES)) await tab.mouse.move(x, y);
-  const measured = await measureRounds(tab, cdp, dragPath(x0, y0, MOVES));
-  await tab.mouse.move(x0 + 40, y0 + 15);
-  await tab.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
-  const [x1, y1] = await point();
-  await tab.mouse.up();
+  let followed = [0, 0];
+  const measured = await dragFrom(tab, x0, y0, async () => {
+    await tab.mouse.move(x0 + 40, y0 + 15);
+    await tab.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    const [x1, y1] = await point();
+    followed = [x1 - x0, y1 - y0];
+  });
   await tab.close();
-  if (Math.hypot(x1 - x0 - 40, y1 - y0 - 15) > 2) throw new Error(`the Primer's point did not follow the drag (${x1 - x0}, ${y1 - y0} for 40, 15)`);
+  if (Math.hypot(followed[0] - 40, followed[1] - 15) > 2) throw new Error(`the Primer's point did not follow the drag (${followed.join(', ')} for 40, 15)`);
   return measured;
 }
 
