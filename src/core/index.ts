@@ -14,7 +14,7 @@ export * from './bezier';
 export * from './bspline';
 export * from './continuity';
 export * from './sampling';
-export * from './cubic-pieces';
+export * from './polyline';
 export * from './geometry';
 export * from './implicit';
 export * from './answers';

@@ -72,7 +72,8 @@ test.describe('B-spline lesson', () => {
     const field = page.locator('[data-option="knots"]');
     await expect(field).toBeVisible();
     const curve = page.locator('[data-view="curve"] [data-shape="curve"]');
-    const drawn = await curve.getAttribute('d');
+    const drawn = await curve.getAttribute('points');
+    expect(drawn).toMatch(/^-?\d/);
     const typed = '0, 1, 2, 4, 3, 5, 6, 7, 8, 9, 10';
     let message = '';
     try {
@@ -86,7 +87,7 @@ test.describe('B-spline lesson', () => {
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     await expect(page.locator('[data-option="knots"] + .field-error')).toHaveText(message);
     await expect(field).toHaveValue(typed);
-    expect(await curve.getAttribute('d')).toBe(drawn);
+    expect(await curve.getAttribute('points')).toBe(drawn);
     await expect(page.locator('[data-option="knotPreset"]')).toHaveValue('uniform');
     await expect(page.locator('[data-lesson]')).not.toContainText('NaN');
   });

@@ -69,18 +69,20 @@ test.describe('Why cubics lesson', () => {
     }
     const points = await tablePoints(page);
     await expect(page.locator('[data-role="t-readout"]')).toContainText(`P(t) = ${formatPoint(corePoint(points, 24))}`);
-    const d = await page.locator('[data-shape="polynomial"]').getAttribute('d');
-    expect(d).not.toMatch(/NaN|Infinity/);
+    const drawn = await page.locator('[data-shape="polynomial"]').getAttribute('points');
+    expect(drawn).toMatch(/^-?\d/);
+    expect(drawn).not.toMatch(/NaN|Infinity/);
   });
 
   test('dragging a point changes the polynomial to what the core computes', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'degree');
     const shape = page.locator('[data-shape="polynomial"]');
-    const before = await shape.getAttribute('d');
+    const before = await shape.getAttribute('points');
+    expect(before).toMatch(/^-?\d/);
     const pointsBefore = await tablePoints(page);
     await dragHandle(page, 'p2', 50, -40);
-    await expect.poll(() => shape.getAttribute('d')).not.toBe(before);
+    await expect.poll(() => shape.getAttribute('points')).not.toBe(before);
     const points = await tablePoints(page);
     expect(points[2]).not.toEqual(pointsBefore[2]);
     expect(points.filter((_, i) => i !== 2)).toEqual(pointsBefore.filter((_, i) => i !== 2));

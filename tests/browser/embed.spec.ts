@@ -1,5 +1,6 @@
 import { cubicCoefficientsExact } from '../../src/core';
-import { expect, test } from './fixtures';
+import { READING_PACE_MS } from '../../src/app/pointer';
+import { expect, pressHandle, test } from './fixtures';
 
 // The app is served at 127.0.0.1; the course page at localhost: a different origin.
 const appOrigin = (baseURL: string) => new URL(baseURL).origin;
@@ -91,4 +92,33 @@ test.describe('embedding in a course page', () => {
     await expect(page.locator('[data-view="blending"]')).toHaveCount(0);
     await expect(page.locator('[data-view="per-axis"]')).toBeVisible();
   });
+
+  // A plot's geometry written as style properties (a path's d, a transform, a circle's centre)
+  // made the browser restyle the page in every drag frame: 0.15–0.2 ms of each move.
+  for (const path of ['embed.html#/bezier?views=curve', '#/bezier']) {
+    test(`a drag restyles the page only when its text is written, not in every frame (${path})`, async ({ page, errors }) => {
+      void errors;
+      await page.goto(path);
+      const curve = page.locator('[data-view="curve"] [data-shape="curve"]');
+      const drawn = await curve.getAttribute('points');
+      expect(drawn).toMatch(/^-?\d/);
+      const cdp = await page.context().newCDPSession(page);
+      await cdp.send('Performance.enable');
+      const styleRecalcs = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'RecalcStyleCount')!.value;
+      const [x, y] = await pressHandle(page, 'p1');
+      await page.mouse.move(x + 3, y + 2);
+      const before = await styleRecalcs();
+      const started = Date.now();
+      const moves = 60;
+      for (let i = 1; i <= moves; i++) await page.mouse.move(x + 60 * Math.sin(i / 6), y + 30 * Math.cos(i / 5) - 30);
+      const recalcs = (await styleRecalcs()) - before;
+      const paced = Math.ceil((Date.now() - started) / READING_PACE_MS);
+      await page.mouse.up();
+      await expect.poll(() => curve.getAttribute('points')).not.toBe(drawn);
+      // The readouts' paced writes may restyle; the frames in between must not.
+      expect(recalcs, `${recalcs} style recalculations in ${moves} moves, ${paced} paced writes at most`).toBeLessThanOrEqual(paced + 2);
+      expect(recalcs).toBeLessThan(moves / 3);
+    });
+  }
 });
+

@@ -92,11 +92,11 @@ test.describe('Hermite lesson', () => {
     await page.evaluate(() => {
       const w = window as unknown as { changes: { curve: number[]; maths: number[] }; stopLooking: boolean };
       w.changes = { curve: [], maths: [] };
-      const curve = document.querySelector('[data-view="curve"] path.shape-main')!;
+      const curve = document.querySelector('[data-view="curve"] .shape-main')!;
       const maths = document.querySelector('[data-view="equations"] .tex')!;
-      const last = { curve: curve.getAttribute('d'), maths: maths.getAttribute('data-tex') };
+      const last = { curve: curve.getAttribute('points'), maths: maths.getAttribute('data-tex') };
       const look = (now: number) => {
-        const shown = { curve: curve.getAttribute('d'), maths: maths.getAttribute('data-tex') };
+        const shown = { curve: curve.getAttribute('points'), maths: maths.getAttribute('data-tex') };
         for (const key of ['curve', 'maths'] as const) {
           if (shown[key] !== last[key]) w.changes[key].push(now);
           last[key] = shown[key];

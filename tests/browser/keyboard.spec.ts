@@ -203,7 +203,10 @@ test.describe('playing t', () => {
       await openLesson(page, 'hermite');
       const play = page.locator('[data-view="curve"] [data-role="play"]');
       const marker = page.locator('[data-role="t-marker"]');
-      const markerAt = () => marker.evaluate((m) => `${m.getAttribute('cx')},${m.getAttribute('cy')}`);
+      const markerAt = async () => {
+        const box = (await marker.boundingBox())!;
+        return `${box.x + box.width / 2},${box.y + box.height / 2}`;
+      };
       const before = await markerAt();
       await play.click();
       const shown = runs(await watchT(page, 2600));

@@ -14,8 +14,11 @@ const hostile = ['<img src=x onerror=alert(1)>', '"><svg onload=alert(1)>', 'NaN
 async function expectSane(page: Page) {
   const text = await page.locator('main').innerText();
   expect(text).not.toMatch(/\bNaN\b|Infinity/);
-  const paths = await page.locator('svg path').evaluateAll((ps) => ps.map((p) => p.getAttribute('d') ?? ''));
-  for (const d of paths) expect(d).not.toMatch(/NaN|Infinity/);
+  // Every attribute a plot draws its geometry with.
+  const geometry = await page.locator('svg :is(path, polyline, polygon, line, circle)').evaluateAll((nodes) =>
+    nodes.map((n) => ['d', 'points', 'x1', 'y1', 'x2', 'y2', 'cx', 'cy'].map((name) => n.getAttribute(name) ?? '').join(' ')),
+  );
+  for (const drawn of geometry) expect(drawn).not.toMatch(/NaN|Infinity/);
   expect(await page.locator('main img, main script').count()).toBe(0);
 }
 

@@ -310,8 +310,9 @@ test.describe('Lagrange lesson', () => {
     await expect(page.locator('[data-lesson="lagrange"]')).toContainText('Ill-conditioned');
     const text = await page.locator('[data-lesson="lagrange"]').innerText();
     expect(text).not.toMatch(/NaN|Infinity/);
-    const d = await page.locator('[data-shape="curve"]').getAttribute('d');
-    expect(d).not.toMatch(/NaN|Infinity/);
+    const drawn = await page.locator('[data-shape="curve"]').getAttribute('points');
+    expect(drawn).toMatch(/^-?\d/);
+    expect(drawn).not.toMatch(/NaN|Infinity/);
   });
 
   test('a drag in the xz projection moves x and z and keeps y', async ({ page, errors }) => {

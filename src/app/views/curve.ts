@@ -1,9 +1,9 @@
-import { cubicPieces, transformCoefficients } from '../../core';
+import { polylineSamples, transformCoefficients } from '../../core';
 import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { frameFor as fitFrame, pathFromPoints, toScreen, toWorld, xy, type Frame } from './frame';
+import { circlePoints, frameFor as fitFrame, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
 import { writtenAtReadingPace } from '../pointer';
@@ -27,15 +27,20 @@ function niceStep(span: number): number {
 
 /** How far a drawn polynomial may stray from the true one, in the plot's own units (640 across). */
 const DRAWING_TOLERANCE = 0.1;
+/** The t marker's radius, in view-box units. */
+const MARKER_R = 7;
 
-function segmentPath(f: Frame, segment: readonly (readonly number[])[], projection: [number, number]): string {
-  const planar = [segment[projection[0]]!, segment[projection[1]]!];
-  const screen = transformCoefficients(planar, { linear: [[f.scale, 0], [0, -f.scale]], translation: [f.ox, f.oy] });
-  // Cubic pieces, drawn natively by the browser from four points each: a cubic is one piece.
-  const points = cubicPieces(screen, DRAWING_TOLERANCE);
-  let d = `M${xy(points[0]![0]!, points[0]![1]!)}C`;
-  for (let i = 1; i < points.length; i++) d += `${i > 1 ? ' ' : ''}${xy(points[i]![0]!, points[i]![1]!)}`;
-  return d;
+/** The polyline points of segments joined end to end (each starts where the one before ends). */
+function segmentsPoints(f: Frame, segments: readonly (readonly (readonly number[])[])[], projection: [number, number]): string {
+  let points = '';
+  segments.forEach((segment, s) => {
+    const planar = [segment[projection[0]]!, segment[projection[1]]!];
+    const screen = transformCoefficients(planar, { linear: [[f.scale, 0], [0, -f.scale]], translation: [f.ox, f.oy] });
+    const samples = polylineSamples(screen, DRAWING_TOLERANCE);
+    // A later segment's first sample is the last one's end: written once.
+    for (let i = s ? 2 : 0; i < samples.length; i += 2) points += `${points ? ' ' : ''}${xy(samples[i]!, samples[i + 1]!)}`;
+  });
+  return points;
 }
 
 /** Geometry entries 0–3 have their own colour; anything else is drawn neutral. */
@@ -51,18 +56,20 @@ function describeHandle(h: Handle, projection: [number, number]): string {
     (projection[0] !== 0 || projection[1] !== 1 ? ` (showing ${AXIS_NAMES[projection[0]]}${AXIS_NAMES[projection[1]]})` : '');
 }
 
+let viewCount = 0;
+
 function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const figure = el('figure', { className: 'curve-figure' });
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'curve-svg', role: 'group' });
   const title = svg('title');
-  plot.append(title);
+  const defs = svg('defs');
+  plot.append(title, defs);
   const gridLayer = svg('g', { class: 'grid' });
   const overlayLayer = svg('g', { class: 'overlays' });
   const shapeLayer = svg('g', { class: 'shapes' });
   const markerLayer = svg('g', { class: 'marker' });
   const handleLayer = svg('g', { class: 'handles' });
   plot.append(gridLayer, overlayLayer, shapeLayer, markerLayer, handleLayer);
-  trackScreenScale(plot, W);
   const caption = el('figcaption', { className: 'readouts', attrs: { 'aria-live': 'polite' } });
   const legend = el('ul', { className: 'shape-legend', attrs: { 'aria-label': 'Curves on the plot' } });
   legend.hidden = true;
@@ -92,7 +99,11 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   /** Where the last arrow key asked a handle to go, until the next drawing shows it. */
   let keyMoved: { id: string; position: number[] } | null = null;
   const handleNodes = new Map<string, SVGGElement>();
-  const shapeNodes = new Map<string, SVGPathElement>();
+  const handleParts = new WeakMap<SVGGElement, { stem: SVGLineElement; hit: SVGPolygonElement; dot: SVGPolygonElement; anchor: SVGPolylineElement; label: SVGTextElement; marker: SVGMarkerElement }>();
+  /** Marker ids are the document's: this view's are set apart by a number of its own. */
+  const uid = `curve${viewCount++}`;
+  let labelCount = 0;
+  const shapeNodes = new Map<string, SVGPathElement | SVGPolylineElement>();
   let lastGridKey = '';
 
   const lesson = ctx.lesson;
@@ -133,12 +144,19 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     let g = handleNodes.get(h.id);
     if (g) return g;
     g = svg('g', { class: `handle handle-${h.kind} ${geometryClass(h.color)}`, tabindex: 0, role: 'slider', 'data-id': h.id, 'aria-roledescription': 'draggable point' });
-    const line = svg('line', { class: 'handle-stem' });
-    const hit = svg('circle', { class: 'handle-hit', r: 16 });
-    const dot = svg('circle', { class: 'handle-dot', r: h.kind === 'tangent' ? 6 : 8 });
+    const stem = svg('line', { class: 'handle-stem' });
+    const hit = svg('polygon', { class: 'handle-hit' });
+    const dot = svg('polygon', { class: 'handle-dot' });
+    // The label is a marker at a point that moves with the handle: text whose own position
+    // changed would be laid out again in every drag frame (0.09 ms of a move here).
+    const marker = svg('marker', { id: `${uid}-label-${labelCount++}`, markerUnits: 'userSpaceOnUse', markerWidth: 1, markerHeight: 1, overflow: 'visible' });
     // Offsets in em follow the label's size, which grows on a small plot.
     const label = svg('text', { class: 'handle-label', dx: '0.8em', dy: '-0.8em' });
-    g.append(line, hit, dot, label);
+    marker.append(label);
+    defs.append(marker);
+    const anchor = svg('polyline', { class: 'handle-anchor', 'marker-start': `url(#${marker.id})` });
+    g.append(stem, hit, dot, anchor);
+    handleParts.set(g, { stem, hit, dot, anchor, label, marker });
     g.addEventListener('keydown', (e) => {
       const dirs: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
       const d = dirs[e.key];
@@ -208,21 +226,24 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     const seen = new Set<string>();
     for (const shape of scene.shapes) {
       seen.add(shape.id);
-      let path = shapeNodes.get(shape.id);
-      if (!path) {
-        path = svg('path', { 'data-shape': shape.id });
-        shapeNodes.set(shape.id, path);
-        shapeLayer.append(path);
+      // Pieces apart (pairs) need a path; anything joined is a polyline, whose points are no style property.
+      const tag = shape.pairs ? 'path' : 'polyline';
+      let node = shapeNodes.get(shape.id);
+      if (node?.tagName !== tag) {
+        const fresh = svg(tag, { 'data-shape': shape.id });
+        if (node) node.replaceWith(fresh);
+        else shapeLayer.append(fresh);
+        node = fresh;
+        shapeNodes.set(shape.id, node);
       }
-      setAttr(path, 'class', shapeClass(shape));
-      const d = shape.segments
-        ? shape.segments.map((s) => segmentPath(frame, s, projection)).join('')
-        : pathFromPoints((shape.polyline ?? []).map(project), false, shape.pairs);
-      setAttr(path, 'd', d);
+      setAttr(node, 'class', shapeClass(shape));
+      const screen = (shape.polyline ?? []).map(project);
+      if (shape.pairs) setAttr(node, 'd', pathFromPoints(screen, false, true));
+      else setAttr(node, 'points', shape.segments ? segmentsPoints(frame, shape.segments, projection) : pointsAttr(screen));
       if (shape.dots && shape.polyline) {
-        setAttr(path, 'marker-mid', 'url(#dot)');
-        setAttr(path, 'marker-start', 'url(#dot)');
-        setAttr(path, 'marker-end', 'url(#dot)');
+        setAttr(node, 'marker-mid', 'url(#dot)');
+        setAttr(node, 'marker-start', 'url(#dot)');
+        setAttr(node, 'marker-end', 'url(#dot)');
       }
     }
     shapeNodes.forEach((node, id) => {
@@ -256,7 +277,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   }
 
   /** The layer's i-th child as a `tag` element: kept across frames, replaced only if its kind changed. */
-  function childAt<K extends 'line' | 'path' | 'circle'>(layer: SVGGElement, i: number, tag: K): SVGElementTagNameMap[K] {
+  function childAt<K extends 'line' | 'polyline' | 'polygon'>(layer: SVGGElement, i: number, tag: K): SVGElementTagNameMap[K] {
     const node = layer.children[i];
     if (node?.tagName === tag) return node as SVGElementTagNameMap[K];
     const fresh = svg(tag);
@@ -275,7 +296,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
         const line = childAt(overlayLayer, i, 'line');
         setAttrs(line, { x1: a[0], y1: a[1], x2: b[0], y2: b[1], class: cls, 'marker-end': 'url(#arrow)' });
       } else {
-        setAttrs(childAt(overlayLayer, i, 'path'), { d: pathFromPoints(pts, o.closed), class: cls });
+        setAttrs(childAt(overlayLayer, i, o.closed ? 'polygon' : 'polyline'), { points: pointsAttr(pts), class: cls });
       }
     });
     while (overlayLayer.children.length > scene.overlays.length) overlayLayer.lastElementChild!.remove();
@@ -291,10 +312,28 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     // chord, and the full arrow would leave the plot.
     const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]! / 3));
     setAttrs(childAt(markerLayer, 0, 'line'), { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' });
-    setAttrs(childAt(markerLayer, 1, 'circle'), { cx: x, cy: y, r: 7, class: 'marker-dot', 'data-role': 't-marker' });
+    setAttrs(childAt(markerLayer, 1, 'polygon'), { points: circlePoints(x, y, MARKER_R), class: 'marker-dot', 'data-role': 't-marker' });
   }
 
+  let drawnScene: CurveScene | null = null;
+  // Sizes change at rest (a drag holds them): the handles are drawn again at their new radii.
+  const stopScaleTracking = trackScreenScale(plot, W, () => {
+    if (!drawnScene || pointer.isDragging()) return;
+    readRadii();
+    drawHandles(drawnScene);
+  });
   const handleKeys = new WeakMap<SVGGElement, string>();
+  /**
+   * The handles' radii in view-box units, as the style sheet sizes them (style.css): read at
+   * rest, since the page's size or the presentation changes them and a drag holds both.
+   */
+  let radii = { hit: 16, dot: 8, tangent: 6, key: '' };
+  function readRadii() {
+    const style = getComputedStyle(plot);
+    const read = (name: string, fallback: number) => parseFloat(style.getPropertyValue(name)) || fallback;
+    const next = { hit: read('--handle-hit-r', 16), dot: read('--handle-dot-r', 8), tangent: read('--handle-tangent-r', 6) };
+    radii = { ...next, key: `${next.hit},${next.dot},${next.tangent}` };
+  }
   function drawHandles(scene: CurveScene) {
     handles = scene.handles;
     keyMoved = null;
@@ -302,25 +341,26 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     handleNodes.forEach((node, id) => {
       if (!seen.has(id)) {
         node.remove();
+        handleParts.get(node)?.marker.remove();
         handleNodes.delete(id);
       }
     });
     for (const h of handles) {
       const g = handleNode(h);
       // A drag moves one handle: the others are skipped without reading their attributes back.
-      const key = [h.position.join(), h.anchor?.join(), h.label, h.kind, h.color, pointer.selected() === h.id, frame.bounds.join(), projection.join()].join('|');
+      const key = [h.position.join(), h.anchor?.join(), h.label, h.kind, h.color, pointer.selected() === h.id, frame.bounds.join(), projection.join(), radii.key].join('|');
       if (handleKeys.get(g) === key) continue;
       handleKeys.set(g, key);
       const [x, y] = project(h.position);
-      setAttr(g, 'transform', `translate(${x.toFixed(2)} ${y.toFixed(2)})`);
       setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${pointer.selected() === h.id ? ' selected' : ''}`);
-      const [line, , , label] = g.children as unknown as [SVGLineElement, SVGCircleElement, SVGCircleElement, SVGTextElement];
+      const { stem, hit, dot, anchor, label } = handleParts.get(g)!;
+      setAttr(hit, 'points', circlePoints(x, y, radii.hit));
+      setAttr(dot, 'points', circlePoints(x, y, h.kind === 'tangent' ? radii.tangent : radii.dot));
+      // Twice: a polyline of one point draws no marker.
+      setAttr(anchor, 'points', `${xy(x, y)} ${xy(x, y)}`);
       if (h.kind === 'tangent' && h.anchor) {
         const [axs, ays] = project(h.anchor);
-        setAttr(line, 'x1', (axs - x).toFixed(2));
-        setAttr(line, 'y1', (ays - y).toFixed(2));
-        setAttr(line, 'x2', '0');
-        setAttr(line, 'y2', '0');
+        setAttrs(stem, { x1: axs.toFixed(2), y1: ays.toFixed(2), x2: x.toFixed(2), y2: y.toFixed(2) });
       }
       setText(label, h.label);
     }
@@ -505,16 +545,15 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     playing = requestAnimationFrame(tick);
   });
 
-  const defs = svg('defs');
   const arrow = svg('marker', { id: 'arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 7, markerHeight: 7, orient: 'auto-start-reverse' });
   arrow.append(svg('path', { d: 'M0 0L10 5L0 10z', class: 'arrow-head' }));
   const dot = svg('marker', { id: 'dot', viewBox: '0 0 10 10', refX: 5, refY: 5, markerWidth: 5, markerHeight: 5 });
   dot.append(svg('circle', { cx: 5, cy: 5, r: 4, class: 'sample-dot' }));
   defs.append(arrow, dot);
-  plot.prepend(defs);
 
   return {
     dispose: () => {
+      stopScaleTracking();
       writeText.cancel();
       tableWaiting.dispose();
     },
@@ -522,12 +561,16 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       const scene = model.scene;
       if (!scene) return;
       projection = scene.projection ?? [0, 1];
-      if (!pointer.isDragging()) frame = frameFor(scene.bounds);
+      if (!pointer.isDragging()) {
+        frame = frameFor(scene.bounds);
+        readRadii();
+      }
       drawGrid();
       drawShapes(scene);
       drawOverlays(scene);
       drawMarker(scene);
       drawHandles(scene);
+      drawnScene = scene;
       const [tMin, tMax] = scene.tRange ?? [0, 1];
       // A t left over from another range (a lesson switching modes) is shown where the lesson clamps it.
       const t = Math.min(Math.max(state.t, tMin), tMax);

@@ -28,6 +28,25 @@ export const toWorld = (f: Frame, x: number, y: number): [number, number] => [(x
 /** A point in path data: two decimals are a hundredth of a pixel at 1:1. */
 export const xy = (x: number, y: number): string => `${x.toFixed(2)} ${y.toFixed(2)}`;
 
+/**
+ * Screen points as a polyline's or polygon's `points`. A drag writes its geometry this way (and
+ * as line ends): those attributes are not style properties, where a path's `d`, a transform or
+ * a circle's centre are, and writing any of these made the browser restyle the page in every
+ * frame, about 0.15 ms of a move's 0.7 in the lone-curve embed.
+ */
+export const pointsAttr = (points: readonly (readonly number[])[]): string => points.map((p) => xy(p[0]!, p[1]!)).join(' ');
+
+/** A circle of radius `r` as polygon points, its sides short enough to stray from it by at most `tolerance`. */
+export function circlePoints(cx: number, cy: number, r: number, tolerance = 0.1): string {
+  const sides = Math.max(8, Math.ceil(Math.PI / Math.acos(Math.max(-1, 1 - tolerance / r))));
+  let points = '';
+  for (let i = 0; i < sides; i++) {
+    const a = (2 * Math.PI * i) / sides;
+    points += `${i ? ' ' : ''}${xy(cx + r * Math.cos(a), cy + r * Math.sin(a))}`;
+  }
+  return points;
+}
+
 /** An SVG path through screen points; with `pairs`, every other point starts a new piece. */
 export function pathFromPoints(points: readonly (readonly number[])[], closed = false, pairs = false): string {
   if (points.length === 0) return '';
