@@ -2,12 +2,20 @@
 const $ = (id) => document.getElementById(id);
 const plot = $('plot');
 const fixed = [[300, 200], [600, 150], [800, 600]];
-// The three fixed points as the paths write them, once: the page makes only the DOM changes.
+// The three fixed points as the polylines write them, once: the page makes only the DOM changes.
 const [c1, c2, c3] = fixed.map((q) => q.join(' '));
 const SNAP = 154 / 20; // screen pixels per snap: the embed's plot shows about 154 px per unit
+/** Chords of the curve's polyline, as many as the embed draws this curve with. */
+const CHORDS = 49;
 let last = '';
 const f = (v) => v.toFixed(2);
+const xy = (q) => `${f(q[0])} ${f(q[1])}`;
 const lerp = (a, b, t) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
+const bezier = (p, t) => {
+  const s = 1 - t;
+  return [0, 1].map((k) => s * s * s * p[0][k] + 3 * s * s * t * p[1][k] + 3 * s * t * t * p[2][k] + t * t * t * p[3][k]);
+};
+const circle = (c, r, sides) => Array.from({ length: sides }, (_, i) => xy([c[0] + r * Math.cos((2 * Math.PI * i) / sides), c[1] + r * Math.sin((2 * Math.PI * i) / sides)])).join(' ');
 plot.addEventListener('pointerdown', (e) => plot.setPointerCapture(e.pointerId));
 plot.addEventListener('pointermove', (e) => {
   if (!e.buttons) return;
@@ -21,17 +29,19 @@ plot.addEventListener('pointermove', (e) => {
   const a = [lerp(p0, p1, t), lerp(p1, p2, t), lerp(p2, p3, t)];
   const b = [lerp(a[0], a[1], t), lerp(a[1], a[2], t)];
   const at = lerp(b[0], b[1], t);
-  $('handle').setAttribute('transform', `translate(${f(p0[0])} ${f(p0[1])})`);
-  $('curve').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}C${c1} ${c2} ${c3}`);
-  $('control').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}L${c1}L${c2}L${c3}`);
-  $('hull').setAttribute('d', `M${f(p0[0])} ${f(p0[1])}L${c1}L${c2}L${c3}Z`);
-  $('build1').setAttribute('d', `M${a.map((q) => q.map(f).join(' ')).join('L')}`);
-  $('build2').setAttribute('d', `M${b.map((q) => q.map(f).join(' ')).join('L')}`);
+  const start = xy(p0);
+  $('hit').setAttribute('points', circle(p0, 16, 29));
+  $('dot').setAttribute('points', circle(p0, 8, 20));
+  $('anchor').setAttribute('points', `${start} ${start}`);
+  $('curve').setAttribute('points', Array.from({ length: CHORDS + 1 }, (_, i) => xy(bezier([p0, p1, p2, p3], i / CHORDS))).join(' '));
+  $('control').setAttribute('points', `${start} ${c1} ${c2} ${c3}`);
+  $('hull').setAttribute('points', `${start} ${c1} ${c2} ${c3}`);
+  $('build1').setAttribute('points', a.map(xy).join(' '));
+  $('build2').setAttribute('points', b.map(xy).join(' '));
   $('tangent').setAttribute('x1', f(at[0]));
   $('tangent').setAttribute('y1', f(at[1]));
   $('tangent').setAttribute('x2', f(at[0] + (b[1][0] - b[0][0])));
   $('tangent').setAttribute('y2', f(at[1] + (b[1][1] - b[0][1])));
-  $('marker').setAttribute('cx', f(at[0]));
-  $('marker').setAttribute('cy', f(at[1]));
+  $('marker').setAttribute('points', circle(at, 7, 19));
   $('readout').firstChild.data = `t = 0.4 · B(t) = (${f(at[0] / 154)}, ${f(at[1] / 154)})`;
 });
