@@ -330,7 +330,8 @@ test.describe('plots for those who cannot see them', () => {
     await openLesson(page, 'degree');
     const perAxis = page.locator('[data-view="per-axis"]');
     const line = perAxis.locator('.fn-line').first();
-    const before = { readings: await readings(perAxis), line: await line.getAttribute('d') };
+    const before = { readings: await readings(perAxis), line: await line.getAttribute('points') };
+    expect(before.line).toMatch(/^-?\d/);
     const handle = page.locator('[data-view="curve"] .handle[data-id="p0"]');
     await handle.scrollIntoViewIfNeeded();
     const box = (await handle.locator('.handle-dot').boundingBox())!;
@@ -339,7 +340,7 @@ test.describe('plots for those who cannot see them', () => {
     await page.mouse.down();
     for (let i = 1; i <= 10; i++) await page.mouse.move(x0 + 6 * i, y0 - 9 * i);
     // The plot in sight follows the drag; its hidden read-out waits.
-    await expect(line).not.toHaveAttribute('d', before.line!);
+    await expect(line).not.toHaveAttribute('points', before.line!);
     expect(await readings(perAxis)).toEqual(before.readings);
     await page.mouse.up();
     const [x, y] = (await handle.getAttribute('aria-valuetext'))!.match(/-?\d+(\.\d+)?/g)!.slice(-2).map(Number);

@@ -8,11 +8,21 @@ import { liveText } from '../live-numbers';
 import { writtenAfterLift } from '../pointer';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
+import { circlePoints, pointsAttr } from './frame';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 480;
 const H = 260;
 const PAD = { left: 36, right: 12, top: 12, bottom: 26 };
+/** The weights' dots on the cursor, in view-box units. */
+const DOT_R = 5;
+
+/** `count` lines of class `cls` in `group`, kept across frames (the curve view's note on attributes, frame.ts, holds here too). */
+function linesIn(group: SVGGElement, count: number, cls: string): SVGLineElement[] {
+  while (group.children.length < count) group.append(svg('line', { class: cls }));
+  while (group.children.length > count) group.lastChild!.remove();
+  return [...group.children] as SVGLineElement[];
+}
 
 interface Series {
   label: string;
@@ -35,8 +45,8 @@ function createPlot(root: HTMLElement, label: string) {
   root.append(plot);
   trackScreenScale(plot, W);
   let gridKey = '';
-  const gridLines = svg('path', { class: 'grid-lines' });
-  const axisLines = svg('path', { class: 'axis-lines' });
+  const gridLines = svg('g');
+  const axisLines = svg('g');
   const valueLabels = [0, 1].map((y) => {
     const text = svg('text', { class: 'tick' });
     text.textContent = String(y);
@@ -60,20 +70,26 @@ function createPlot(root: HTMLElement, label: string) {
         gridKey = key;
         // The value range follows the curves during a drag: move the grid's nodes rather than rebuild them.
         const ticks = [range[0], (range[0] + range[1]) / 2, range[1], ...marks];
-        setAttr(gridLines, 'd', ticks.map((x) => `M${sx(x).toFixed(1)} ${PAD.top}V${H - PAD.bottom}`).join(''));
-        setAttr(axisLines, 'd', `M${PAD.left} ${sy(0).toFixed(1)}H${W - PAD.right}M${PAD.left} ${sy(1).toFixed(1)}H${W - PAD.right}`);
+        linesIn(gridLines, ticks.length, 'grid-lines').forEach((line, i) => {
+          const x = sx(ticks[i]!).toFixed(1);
+          setAttrs(line, { x1: x, x2: x, y1: PAD.top, y2: H - PAD.bottom });
+        });
+        linesIn(axisLines, 2, 'axis-lines').forEach((line, value) => {
+          const y = sy(value).toFixed(1);
+          setAttrs(line, { x1: PAD.left, x2: W - PAD.right, y1: y, y2: y });
+        });
         valueLabels.forEach((label, y) => setAttrs(label, { x: 4, y: sy(y) + 4 }));
         rangeLabels.forEach((label, k) => {
           setAttrs(label, { x: sx(range[k]!) - 4, y: H - 8 });
           setText(label, formatNumber(range[k]!));
         });
       }
-      while (lines.children.length < series.length) lines.append(svg('path'));
+      while (lines.children.length < series.length) lines.append(svg('polyline'));
       while (lines.children.length > series.length) lines.lastChild!.remove();
       series.forEach((s, i) => {
         const path = lines.children[i]!;
         setAttr(path, 'class', `fn-line g${s.color % 4}`);
-        setAttr(path, 'd', s.points.map((p, j) => `${j ? 'L' : 'M'}${sx(p[0]!).toFixed(1)} ${sy(p[1]!).toFixed(1)}`).join(''));
+        setAttr(path, 'points', pointsAttr(s.points.map((p) => [sx(p[0]!), sy(p[1]!)])));
       });
       const x = sx(t);
       setAttr(cursor, 'x1', x.toFixed(1));
@@ -237,13 +253,12 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
       ];
       const { sx, sy } = plot.draw(series, b.range, b.t, b.marks);
       markHandles.update(b.marks ?? [], b.range, sx);
-      while (plot.dots.children.length < b.weights.length) plot.dots.append(svg('circle', { r: 5 }));
+      while (plot.dots.children.length < b.weights.length) plot.dots.append(svg('polygon'));
       while (plot.dots.children.length > b.weights.length) plot.dots.lastChild!.remove();
       b.weights.forEach((w, i) => {
         const dot = plot.dots.children[i]!;
         setAttr(dot, 'class', `fn-dot g${(series[i]?.color ?? i) % 4}`);
-        setAttr(dot, 'cx', sx(b.t).toFixed(1));
-        setAttr(dot, 'cy', sy(w).toFixed(1));
+        setAttr(dot, 'points', circlePoints(sx(b.t), sy(w), DOT_R));
       });
       const labels = [...b.functions.map((f) => ({ label: f.label, tex: f.tex, color: f.color })), ...(b.sampled ?? []).map((s) => ({ label: s.label, tex: '', color: s.color }))];
       while (items.length < labels.length) {
