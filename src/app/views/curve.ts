@@ -25,18 +25,22 @@ function niceStep(span: number): number {
   return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? p * 10;
 }
 
-/** How far a drawn polynomial may stray from the true one, in the plot's own units (640 across). */
-const DRAWING_TOLERANCE = 0.1;
+/**
+ * How far a drawn polynomial may stray from the true one, in CSS pixels of the plot as laid
+ * out: a fixed share of the plot's units would show corners on a projector or waste points on
+ * a phone (the comparison's four curves took 475 points a frame at 0.1 of a unit).
+ */
+const DRAWING_TOLERANCE_PX = 0.2;
 /** The t marker's radius, in view-box units. */
 const MARKER_R = 7;
 
 /** The polyline points of segments joined end to end (each starts where the one before ends). */
-function segmentsPoints(f: Frame, segments: readonly (readonly (readonly number[])[])[], projection: [number, number]): string {
+function segmentsPoints(f: Frame, segments: readonly (readonly (readonly number[])[])[], projection: [number, number], tolerance: number): string {
   let points = '';
   segments.forEach((segment, s) => {
     const planar = [segment[projection[0]]!, segment[projection[1]]!];
     const screen = transformCoefficients(planar, { linear: [[f.scale, 0], [0, -f.scale]], translation: [f.ox, f.oy] });
-    const samples = polylineSamples(screen, DRAWING_TOLERANCE);
+    const samples = polylineSamples(screen, tolerance);
     // A later segment's first sample is the last one's end: written once.
     for (let i = s ? 2 : 0; i < samples.length; i += 2) points += `${points ? ' ' : ''}${xy(samples[i]!, samples[i + 1]!)}`;
   });
@@ -239,7 +243,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       setAttr(node, 'class', shapeClass(shape));
       const screen = (shape.polyline ?? []).map(project);
       if (shape.pairs) setAttr(node, 'd', pathFromPoints(screen, false, true));
-      else setAttr(node, 'points', shape.segments ? segmentsPoints(frame, shape.segments, projection) : pointsAttr(screen));
+      else setAttr(node, 'points', shape.segments ? segmentsPoints(frame, shape.segments, projection, drawingTolerance) : pointsAttr(screen));
       if (shape.dots && shape.polyline) {
         setAttr(node, 'marker-mid', 'url(#dot)');
         setAttr(node, 'marker-start', 'url(#dot)');
@@ -316,10 +320,14 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   }
 
   let drawnScene: CurveScene | null = null;
-  // Sizes change at rest (a drag holds them): the handles are drawn again at their new radii.
-  const stopScaleTracking = trackScreenScale(plot, W, () => {
+  /** The drawing tolerance in view-box units, for the plot's size on screen. */
+  let drawingTolerance = DRAWING_TOLERANCE_PX;
+  // Sizes change at rest (a drag holds them): the curves and handles are drawn again for them.
+  const stopScaleTracking = trackScreenScale(plot, W, (unitsPerPx) => {
+    if (unitsPerPx) drawingTolerance = DRAWING_TOLERANCE_PX * unitsPerPx;
     if (!drawnScene || pointer.isDragging()) return;
     readRadii();
+    drawShapes(drawnScene);
     drawHandles(drawnScene);
   });
   const handleKeys = new WeakMap<SVGGElement, string>();

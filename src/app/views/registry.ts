@@ -113,21 +113,23 @@ export function setAttrs(node: Element, attrs: Record<string, string | number>):
 /**
  * Keeps `--svg-px` on a plot: viewBox units per CSS pixel of its laid-out width (at least 1).
  * Hit targets and labels scale with it, so a plot drawn small on a phone keeps 24 px targets.
- * `rescaled` runs after each change, and after the window's (a presentation scales its stage).
- * Returns the function that stops it.
+ * `rescaled` runs after each change, with the view-box units per CSS pixel, and after the
+ * window's, without (a presentation scales its stage). Returns the function that stops it.
  */
-export function trackScreenScale(plot: SVGSVGElement, viewBoxWidth: number, rescaled?: () => void): () => void {
+export function trackScreenScale(plot: SVGSVGElement, viewBoxWidth: number, rescaled?: (unitsPerPx?: number) => void): () => void {
   const observer = new ResizeObserver(([entry]) => {
     const width = entry?.contentRect.width ?? 0;
+    if (width <= 0) return;
     // Rounded up: rounded to nearest, a 24-unit target came out at 23.99 px on a 390 px phone.
-    if (width > 0) plot.style.setProperty('--svg-px', (Math.ceil(Math.max(1, viewBoxWidth / width) * 1000) / 1000).toFixed(3));
-    rescaled?.();
+    plot.style.setProperty('--svg-px', (Math.ceil(Math.max(1, viewBoxWidth / width) * 1000) / 1000).toFixed(3));
+    rescaled?.(viewBoxWidth / width);
   });
+  const onWindowResize = () => rescaled?.();
   observer.observe(plot);
-  if (rescaled) window.addEventListener('resize', rescaled);
+  if (rescaled) window.addEventListener('resize', onWindowResize);
   return () => {
     observer.disconnect();
-    if (rescaled) window.removeEventListener('resize', rescaled);
+    if (rescaled) window.removeEventListener('resize', onWindowResize);
   };
 }
 
