@@ -17,13 +17,8 @@ const bezier = (p, t) => {
 };
 const circle = (c, r, sides) => Array.from({ length: sides }, (_, i) => xy([c[0] + r * Math.cos((2 * Math.PI * i) / sides), c[1] + r * Math.sin((2 * Math.PI * i) / sides)])).join(' ');
 plot.addEventListener('pointerdown', (e) => plot.setPointerCapture(e.pointerId));
-plot.addEventListener('pointermove', (e) => {
-  if (!e.buttons) return;
-  const m = plot.getScreenCTM().inverse();
-  const p0 = [Math.round((m.a * e.clientX + m.e) / SNAP) * SNAP, Math.round((m.d * e.clientY + m.f) / SNAP) * SNAP];
-  const key = p0.join();
-  if (key === last) return;
-  last = key;
+/** The embed's DOM changes for a first point at p0, in view-box units. */
+function draw(p0) {
   const [p1, p2, p3] = fixed;
   const t = 0.4;
   const a = [lerp(p0, p1, t), lerp(p1, p2, t), lerp(p2, p3, t)];
@@ -44,4 +39,14 @@ plot.addEventListener('pointermove', (e) => {
   $('tangent').setAttribute('y2', f(at[1] + (b[1][1] - b[0][1])));
   $('marker').setAttribute('points', circle(at, 7, 19));
   $('readout').firstChild.data = `t = 0.4 · B(t) = (${f(at[0] / 154)}, ${f(at[1] / 154)})`;
+}
+draw([200, 600]);
+plot.addEventListener('pointermove', (e) => {
+  if (!e.buttons) return;
+  const m = plot.getScreenCTM().inverse();
+  const p0 = [Math.round((m.a * e.clientX + m.e) / SNAP) * SNAP, Math.round((m.d * e.clientY + m.f) / SNAP) * SNAP];
+  const key = p0.join();
+  if (key === last) return;
+  last = key;
+  draw(p0);
 });
