@@ -17,11 +17,11 @@ const PAD = { left: 36, right: 12, top: 12, bottom: 26 };
 /** The weights' dots on the cursor, in view-box units. */
 const DOT_R = 5;
 
-/** `count` lines of class `cls` in `group`, kept across frames (the curve view's note on attributes, frame.ts, holds here too). */
-function linesIn(group: SVGGElement, count: number, cls: string): SVGLineElement[] {
-  while (group.children.length < count) group.append(svg('line', { class: cls }));
+/** `count` children of `group`, kept across frames and made by `make` when more are needed (frame.ts says why they are polylines, polygons and lines). */
+function keptChildren<E extends SVGElement>(group: SVGGElement, count: number, make: () => E): E[] {
+  while (group.children.length < count) group.append(make());
   while (group.children.length > count) group.lastChild!.remove();
-  return [...group.children] as SVGLineElement[];
+  return [...group.children] as E[];
 }
 
 interface Series {
@@ -70,11 +70,11 @@ function createPlot(root: HTMLElement, label: string) {
         gridKey = key;
         // The value range follows the curves during a drag: move the grid's nodes rather than rebuild them.
         const ticks = [range[0], (range[0] + range[1]) / 2, range[1], ...marks];
-        linesIn(gridLines, ticks.length, 'grid-lines').forEach((line, i) => {
+        keptChildren(gridLines, ticks.length, () => svg('line', { class: 'grid-lines' })).forEach((line, i) => {
           const x = sx(ticks[i]!).toFixed(1);
           setAttrs(line, { x1: x, x2: x, y1: PAD.top, y2: H - PAD.bottom });
         });
-        linesIn(axisLines, 2, 'axis-lines').forEach((line, value) => {
+        keptChildren(axisLines, 2, () => svg('line', { class: 'axis-lines' })).forEach((line, value) => {
           const y = sy(value).toFixed(1);
           setAttrs(line, { x1: PAD.left, x2: W - PAD.right, y1: y, y2: y });
         });
@@ -84,10 +84,9 @@ function createPlot(root: HTMLElement, label: string) {
           setText(label, formatNumber(range[k]!));
         });
       }
-      while (lines.children.length < series.length) lines.append(svg('polyline'));
-      while (lines.children.length > series.length) lines.lastChild!.remove();
+      const polylines = keptChildren(lines, series.length, () => svg('polyline'));
       series.forEach((s, i) => {
-        const path = lines.children[i]!;
+        const path = polylines[i]!;
         setAttr(path, 'class', `fn-line g${s.color % 4}`);
         setAttr(path, 'points', pointsAttr(s.points.map((p) => [sx(p[0]!), sy(p[1]!)])));
       });
@@ -253,10 +252,9 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
       ];
       const { sx, sy } = plot.draw(series, b.range, b.t, b.marks);
       markHandles.update(b.marks ?? [], b.range, sx);
-      while (plot.dots.children.length < b.weights.length) plot.dots.append(svg('polygon'));
-      while (plot.dots.children.length > b.weights.length) plot.dots.lastChild!.remove();
+      const dots = keptChildren(plot.dots, b.weights.length, () => svg('polygon'));
       b.weights.forEach((w, i) => {
-        const dot = plot.dots.children[i]!;
+        const dot = dots[i]!;
         setAttr(dot, 'class', `fn-dot g${(series[i]?.color ?? i) % 4}`);
         setAttr(dot, 'points', circlePoints(sx(b.t), sy(w), DOT_R));
       });
