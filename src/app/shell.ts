@@ -199,6 +199,7 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     for (const { panel, name } of views) addPanelTools(panel, name, lesson);
     controls.append(stateFileTools(lesson, store, status));
   }
+  grid.style.setProperty('--panels-beside-curve', String(grid.children.length - 1));
 
   let good: { state: LessonState; model: LessonModel } | null = null;
   const checkOverflow = keepOverflowReachable(root);
