@@ -306,6 +306,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     while (overlayLayer.children.length > scene.overlays.length) overlayLayer.lastElementChild!.remove();
   }
 
+  /** The drawing tolerance in view-box units, for the plot's size on screen: curves, dots and rings alike. */
+  let drawingTolerance = DRAWING_TOLERANCE_PX;
   function drawMarker(scene: CurveScene) {
     if (!scene.marker) {
       markerLayer.replaceChildren();
@@ -316,18 +318,17 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     // chord, and the full arrow would leave the plot.
     const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]! / 3));
     setAttrs(childAt(markerLayer, 0, 'line'), { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' });
-    setAttrs(childAt(markerLayer, 1, 'polygon'), { points: circlePoints(x, y, MARKER_R), class: 'marker-dot', 'data-role': 't-marker' });
+    setAttrs(childAt(markerLayer, 1, 'polygon'), { points: circlePoints(x, y, MARKER_R, drawingTolerance), class: 'marker-dot', 'data-role': 't-marker' });
   }
 
   let drawnScene: CurveScene | null = null;
-  /** The drawing tolerance in view-box units, for the plot's size on screen. */
-  let drawingTolerance = DRAWING_TOLERANCE_PX;
   // Sizes change at rest (a drag holds them): the curves and handles are drawn again for them.
   const stopScaleTracking = trackScreenScale(plot, W, (unitsPerPx) => {
     if (unitsPerPx) drawingTolerance = DRAWING_TOLERANCE_PX * unitsPerPx;
     if (!drawnScene || pointer.isDragging()) return;
     readRadii();
     drawShapes(drawnScene);
+    drawMarker(drawnScene);
     drawHandles(drawnScene);
   });
   const handleKeys = new WeakMap<SVGGElement, string>();
@@ -356,14 +357,14 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     for (const h of handles) {
       const g = handleNode(h);
       // A drag moves one handle: the others are skipped without reading their attributes back.
-      const key = [h.position.join(), h.anchor?.join(), h.label, h.kind, h.color, pointer.selected() === h.id, frame.bounds.join(), projection.join(), radii.key].join('|');
+      const key = [h.position.join(), h.anchor?.join(), h.label, h.kind, h.color, pointer.selected() === h.id, frame.bounds.join(), projection.join(), radii.key, drawingTolerance].join('|');
       if (handleKeys.get(g) === key) continue;
       handleKeys.set(g, key);
       const [x, y] = project(h.position);
       setAttr(g, 'class', `handle handle-${h.kind} ${geometryClass(h.color)}${pointer.selected() === h.id ? ' selected' : ''}`);
       const { stem, hit, dot, anchor, label } = handleParts.get(g)!;
-      setAttr(hit, 'points', circlePoints(x, y, radii.hit));
-      setAttr(dot, 'points', circlePoints(x, y, h.kind === 'tangent' ? radii.tangent : radii.dot));
+      setAttr(hit, 'points', circlePoints(x, y, radii.hit, drawingTolerance));
+      setAttr(dot, 'points', circlePoints(x, y, h.kind === 'tangent' ? radii.tangent : radii.dot, drawingTolerance));
       // Twice: a polyline of one point draws no marker.
       setAttr(anchor, 'points', `${xy(x, y)} ${xy(x, y)}`);
       if (h.kind === 'tangent' && h.anchor) {
