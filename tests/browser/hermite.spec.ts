@@ -241,6 +241,41 @@ test.describe('Hermite lesson', () => {
     await expect(page.locator('[data-role="t-readout"]')).toContainText('P(t) = (2, 2)');
   });
 
+  test('the coordinates plot labels its values in even steps that cover its curves, and follows a typed point', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'hermite');
+    const plot = page.locator('[data-view="per-axis"] svg.fn-plot');
+    /** The value labels (number and height) and the heights of every curve's points. */
+    const read = () =>
+      plot.evaluate((svg) => ({
+        labels: [...svg.querySelectorAll('.value-tick')].map((t) => ({ value: Number(t.textContent), y: Number(t.getAttribute('y')) - 4 })),
+        ys: [...svg.querySelectorAll('polyline.fn-line')].flatMap((l) => [...(l as SVGPolylineElement).points].map((p) => p.y)),
+      }));
+    const check = async () => {
+      const { labels, ys } = await read();
+      expect(labels.length).toBeGreaterThanOrEqual(3);
+      const steps = labels.slice(1).map((l, i) => l.value - labels[i]!.value);
+      for (const step of steps) expect(step).toBeCloseTo(steps[0]!, 9);
+      expect(steps[0]).toBeGreaterThan(0);
+      // Higher values are drawn higher, at heights in proportion to the values.
+      const perUnit = (labels[0]!.y - labels.at(-1)!.y) / (labels.at(-1)!.value - labels[0]!.value);
+      for (const l of labels) expect(l.y).toBeCloseTo(labels[0]!.y - (l.value - labels[0]!.value) * perUnit, 0);
+      expect(ys.length).toBeGreaterThan(0);
+      for (const y of ys) {
+        expect(y).toBeLessThanOrEqual(labels[0]!.y + 0.5);
+        expect(y).toBeGreaterThanOrEqual(labels.at(-1)!.y - 0.5);
+      }
+      return labels.map((l) => l.value);
+    };
+    // x(t) runs from 3 to 2 and y(t) from 2 to 2: labels up to 3 at least.
+    expect(Math.max(...(await check()))).toBeGreaterThanOrEqual(3);
+    // P(1) typed far out: x(t) reaches 40, and the labels follow.
+    await page.getByRole('textbox', { name: 'P(1) x' }).fill('40');
+    await page.getByRole('textbox', { name: 'P(1) x' }).press('Enter');
+    await expect.poll(async () => Math.max(...(await read()).labels.map((l) => l.value))).toBeGreaterThanOrEqual(40);
+    expect(Math.max(...(await check()))).toBeLessThan(80);
+  });
+
   test('the derivation shows the row reduction ending in the basis matrix', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'hermite');

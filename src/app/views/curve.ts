@@ -3,7 +3,7 @@ import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { circlePoints, frameFor as fitFrame, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
+import { circlePoints, frameFor as fitFrame, niceStep, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
 import { writtenAtReadingPace } from '../pointer';
@@ -19,11 +19,6 @@ const KEY_STEP = 0.1;
 const KEY_STEP_LARGE = 1;
 const frameFor = (bounds: [number, number, number, number]): Frame => fitFrame(bounds, { width: W, height: H, pad: PAD });
 
-function niceStep(span: number): number {
-  const raw = span / 10;
-  const p = 10 ** Math.floor(Math.log10(raw));
-  return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? p * 10;
-}
 
 /**
  * How far a drawn polynomial may stray from the true one, in CSS pixels of the plot as laid

@@ -25,6 +25,13 @@ export function frameFor(bounds: [number, number, number, number], box: ViewBox)
 export const toScreen = (f: Frame, p: readonly number[]): [number, number] => [f.ox + p[0]! * f.scale, f.oy - p[1]! * f.scale];
 export const toWorld = (f: Frame, x: number, y: number): [number, number] => [(x - f.ox) / f.scale, (f.oy - y) / f.scale];
 
+/** A grid step of 1, 2 or 5 times a power of ten that cuts `span` into at most about `count` steps. */
+export function niceStep(span: number, count = 10): number {
+  const raw = span / count;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? p * 10;
+}
+
 /** A point in path data: two decimals are a hundredth of a pixel at 1:1. */
 export const xy = (x: number, y: number): string => `${x.toFixed(2)} ${y.toFixed(2)}`;
 

@@ -8,7 +8,7 @@ import { liveText } from '../live-numbers';
 import { writtenAfterLift } from '../pointer';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
-import { circlePoints, pointsAttr } from './frame';
+import { circlePoints, niceStep, pointsAttr } from './frame';
 import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 480;
@@ -35,7 +35,14 @@ function samplePolynomial(coefficients: readonly number[], [t0, t1]: [number, nu
   return interleavedToPoints(sampleCubic([[t1 - t0, t0], rescalePoly(coefficients, t0, t1)], count), 2);
 }
 
-function createPlot(root: HTMLElement, label: string) {
+/**
+ * How a plot marks its values: the blending functions' 0 and 1 (their weights sum to 1), or
+ * for coordinates, steps that fit their range, which snaps out to a step so that it holds still
+ * while a point is dragged.
+ */
+type ValueMarks = 'zero and one' | 'steps';
+
+function createPlot(root: HTMLElement, label: string, valueMarks: ValueMarks) {
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'fn-plot', role: 'img', 'aria-label': label });
   const grid = svg('g', { class: 'grid' });
   const lines = svg('g', { class: 'fn-lines' });
@@ -46,20 +53,18 @@ function createPlot(root: HTMLElement, label: string) {
   trackScreenScale(plot, W);
   let gridKey = '';
   const gridLines = svg('g');
-  const axisLines = svg('g');
-  const valueLabels = [0, 1].map((y) => {
-    const text = svg('text', { class: 'tick' });
-    text.textContent = String(y);
-    return text;
-  });
+  const valueLines = svg('g');
+  const valueLabels = svg('g');
   const rangeLabels = [0, 1].map(() => svg('text', { class: 'tick' }));
-  grid.append(gridLines, axisLines, ...valueLabels, ...rangeLabels);
+  grid.append(gridLines, valueLines, valueLabels, ...rangeLabels);
   return {
     draw(series: Series[], range: [number, number], t: number, marks: number[] = []) {
       const values = series.flatMap((s) => s.points.map((p) => p[1]!)).filter(Number.isFinite);
       let lo = Math.min(0, ...values);
       let hi = Math.max(1, ...values);
-      if (hi - lo < 1e-9) hi = lo + 1;
+      const step = valueMarks === 'steps' ? niceStep(hi - lo, 8) : Number.NaN;
+      const stepped = step > 0 && Number.isFinite(step) && Number.isFinite(lo) && Number.isFinite(hi);
+      if (stepped) [lo, hi] = [Math.floor(lo / step) * step, Math.ceil(hi / step) * step];
       const pad = (hi - lo) * 0.05;
       lo -= pad;
       hi += pad;
@@ -74,11 +79,16 @@ function createPlot(root: HTMLElement, label: string) {
           const x = sx(ticks[i]!).toFixed(1);
           setAttrs(line, { x1: x, x2: x, y1: PAD.top, y2: H - PAD.bottom });
         });
-        keptChildren(axisLines, 2, () => svg('line', { class: 'axis-lines' })).forEach((line, value) => {
-          const y = sy(value).toFixed(1);
-          setAttrs(line, { x1: PAD.left, x2: W - PAD.right, y1: y, y2: y });
+        const first = Math.ceil(lo / step);
+        const levels = stepped ? Array.from({ length: Math.floor(hi / step) - first + 1 }, (_, i) => Number(((first + i) * step).toPrecision(12))) : [0, 1];
+        keptChildren(valueLines, levels.length, () => svg('line')).forEach((line, i) => {
+          const y = sy(levels[i]!).toFixed(1);
+          setAttrs(line, { x1: PAD.left, x2: W - PAD.right, y1: y, y2: y, class: levels[i] === 0 || !stepped ? 'axis-lines' : 'grid-lines' });
         });
-        valueLabels.forEach((label, y) => setAttrs(label, { x: 4, y: sy(y) + 4 }));
+        keptChildren(valueLabels, levels.length, () => svg('text', { class: 'tick value-tick' })).forEach((text, i) => {
+          setAttrs(text, { x: 4, y: sy(levels[i]!) + 4 });
+          setText(text, formatNumber(levels[i]!));
+        });
         rangeLabels.forEach((label, k) => {
           setAttrs(label, { x: sx(range[k]!) - 4, y: H - 8 });
           setText(label, formatNumber(range[k]!));
@@ -226,7 +236,7 @@ function createMarkHandles(plot: SVGSVGElement, ctx: ViewContext) {
 }
 
 function createBlending(root: HTMLElement, ctx: ViewContext) {
-  const plot = createPlot(root, 'Blending functions');
+  const plot = createPlot(root, 'Blending functions', 'zero and one');
   const markHandles = createMarkHandles(plot.svg, ctx);
   const list = el('ul', { className: 'weights', attrs: { 'data-role': 'weights' } });
   const sum = el('p', { className: 'weight-sum', attrs: { 'data-role': 'weight-sum' } });
@@ -289,7 +299,7 @@ function createBlending(root: HTMLElement, ctx: ViewContext) {
 }
 
 function createPerAxis(root: HTMLElement) {
-  const plot = createPlot(root, 'Coordinates against t');
+  const plot = createPlot(root, 'Coordinates against t', 'steps');
   const legend = el('ul', { className: 'weights' });
   root.append(legend);
   const readings = createReadings(root, 'Values of the coordinates');
