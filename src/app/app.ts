@@ -258,7 +258,7 @@ export function startApp(app: HTMLElement, katexSrc?: string): void {
       case 'black': {
         const wasSame = document.querySelector(`.layer-${action}`);
         closeLayer();
-        if (!wasSame) showLayer(action, (id) => { closeLayer(); go({ lesson: id, step: 1 }); });
+        if (!wasSame) showLayer(action, (id) => { closeLayer(); go({ lesson: id, step: 1 }); }, mounted.lesson.id);
         return;
       }
     }

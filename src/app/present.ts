@@ -44,6 +44,7 @@ export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: num
     const shown = !current || (view ? current.views.includes(view as never) : Boolean(current.idea));
     panel.classList.toggle('step-hidden', !shown);
   }
+  fitPanelText(root, Boolean(current));
   if (current) {
     root.dataset.stepViews = String(current.views.length + (current.idea ? 1 : 0));
     let badge = root.querySelector<HTMLElement>('[data-role="step"]');
@@ -55,6 +56,47 @@ export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: num
   } else {
     root.querySelector('[data-role="step"]')?.remove();
   }
+}
+
+/** The stage's text sizes, in px, a panel steps down through before its content scrolls: 20 on the stage is 30 on a 1080p projector. */
+const FITTED_SIZES = [26, 24, 22, 20];
+const fitWatchers = new WeakMap<HTMLElement, ResizeObserver>();
+
+const overflows = (panel: HTMLElement) => panel.scrollHeight > panel.clientHeight + 1 || panel.scrollWidth > panel.clientWidth + 1;
+
+/** Shrinks a panel's text a step at a time while its content does not fit it. */
+function shrinkToFit(panel: HTMLElement): void {
+  for (const size of FITTED_SIZES) {
+    if (!overflows(panel)) return;
+    if (parseFloat(panel.style.fontSize || '99') <= size) continue;
+    panel.style.fontSize = `${size}px`;
+  }
+}
+
+/**
+ * On a slide, a panel whose content does not fit (a lesson's idea in 28 px, a wide system of
+ * equations) shrinks its text, down to 20 px, before it scrolls; its plot has first given up
+ * the height it can (styles.css). Each step starts again from the stage's size. Content that
+ * grows later (typeset after the step, a longer number) shrinks it further, never back up:
+ * growing back would resize what is watched and refit it again, frame after frame.
+ */
+function fitPanelText(root: HTMLElement, presenting: boolean): void {
+  const panels = [...root.querySelectorAll<HTMLElement>('.views-grid > .panel')];
+  for (const panel of panels) panel.style.removeProperty('font-size');
+  fitWatchers.get(root)?.disconnect();
+  fitWatchers.delete(root);
+  if (!presenting) return;
+  const shown = panels.filter((p) => !p.classList.contains('step-hidden'));
+  // After the frame's layout, with the slide's styles applied (the body's class follows this call).
+  requestAnimationFrame(() => {
+    if (!root.isConnected || root.dataset.presenting !== 'true') return;
+    shown.forEach(shrinkToFit);
+    const watcher = new ResizeObserver((entries) => {
+      for (const panel of new Set(entries.map((e) => e.target.parentElement?.closest<HTMLElement>('.panel')))) if (panel) shrinkToFit(panel);
+    });
+    for (const panel of shown) for (const child of panel.children) watcher.observe(child);
+    fitWatchers.set(root, watcher);
+  });
 }
 
 const VIEW_TITLES: Record<string, string> = {
@@ -81,9 +123,10 @@ export function fitStage(stage: HTMLElement): void {
 }
 
 /** A full-screen layer (overview, help, black); one at a time; Esc or the same key closes it. */
-export function showLayer(kind: 'overview' | 'help' | 'black', onPick: (lesson: string) => void): HTMLElement {
+/** `current` is the lesson on the stage: the overview starts on its card. */
+export function showLayer(kind: 'overview' | 'help' | 'black', onPick: (lesson: string) => void, current?: string): HTMLElement {
   document.querySelector('.present-layer')?.remove();
-  const layer = el('div', { className: `present-layer layer-${kind}`, attrs: { 'data-role': `layer-${kind}`, role: kind === 'black' ? 'presentation' : 'dialog', 'aria-label': kind } });
+  const layer = el('div', { className: `present-layer layer-${kind}`, attrs: { 'data-role': `layer-${kind}`, role: kind === 'black' ? 'presentation' : 'dialog', 'aria-label': kind, tabindex: '-1' } });
   if (kind === 'overview') {
     const grid = el('ol', { className: 'overview-grid' });
     for (const l of allLessons()) {
@@ -100,7 +143,8 @@ export function showLayer(kind: 'overview' | 'help' | 'black', onPick: (lesson: 
     layer.append(el('h2', { text: 'Keys' }), el('dl', { className: 'key-help' }, ...keys.flatMap(([k, v]) => [el('dt', { text: k }), el('dd', { text: v })])));
   }
   document.body.append(layer);
-  layer.querySelector<HTMLElement>('button')?.focus();
+  // Focus goes into the layer, so keys and a screen reader follow it there.
+  (layer.querySelector<HTMLElement>(`[data-lesson-card="${current}"]`) ?? layer.querySelector<HTMLElement>('button') ?? layer).focus();
   return layer;
 }
 

@@ -1,4 +1,4 @@
-import { expect, lendFaceHelpers, openLesson, pressHandle, test, type FaceHelpers } from './fixtures';
+import { expect, lendFaceHelpers, openLesson, pressHandle, routesListed, test, type FaceHelpers } from './fixtures';
 
 test.describe('presentation mode', () => {
   test('P enters, clicker keys step through Hermite, the URL follows, back restores, Esc leaves', async ({ page, errors }) => {
@@ -32,6 +32,46 @@ test.describe('presentation mode', () => {
     await expect(page.locator('[data-view="basis-matrix"]')).toBeVisible();
   });
 
+  test('every step of every lesson fits its slide: panels inside the stage, the badge on its own line, plots whole, text shrunk before it scrolls', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 720 });
+    const faults: string[] = [];
+    for (const id of await routesListed(page)) {
+      await openLesson(page, id);
+      await page.goto(`./#/${id}/1`);
+      const total = Number((await page.locator('[data-role="step"]').textContent())!.match(/\/ (\d+)$/)![1]);
+      for (let step = 1; step <= total; step++) {
+        if (step > 1) await page.keyboard.press('ArrowRight');
+        await expect(page.locator('[data-role="step"]')).toContainText(`${step} / ${total}`);
+        // The text is fitted after the step's first frame.
+        await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+        faults.push(
+          ...(await page.evaluate(() => {
+            const found: string[] = [];
+            const stage = document.querySelector('main')!;
+            const bottom = stage.getBoundingClientRect().top + (stage.clientHeight - parseFloat(getComputedStyle(stage).paddingBottom)) * (stage.getBoundingClientRect().height / stage.offsetHeight);
+            const panels = [...document.querySelectorAll<HTMLElement>('.views-grid > .panel:not(.step-hidden)')];
+            const badge = document.querySelector('[data-role="step"]')!.getBoundingClientRect();
+            for (const panel of panels) {
+              const name = panel.dataset.view ?? 'idea';
+              const box = panel.getBoundingClientRect();
+              if (box.bottom > bottom + 1) found.push(`${name} ends ${Math.round(box.bottom - bottom)} px below the stage`);
+              if (box.bottom > badge.top + 1 && box.right > badge.left && box.left < badge.right) found.push(`the step badge lies on ${name}`);
+              const overflowing = panel.scrollHeight > panel.clientHeight + 1 || panel.scrollWidth > panel.clientWidth + 1;
+              if (overflowing && getComputedStyle(panel).fontSize !== '20px') found.push(`${name} scrolls with its text at ${getComputedStyle(panel).fontSize}`);
+              for (const plot of panel.querySelectorAll<SVGSVGElement>('.curve-svg, .fn-plot')) {
+                const p = plot.getBoundingClientRect();
+                if (p.bottom > box.bottom + 1 || p.height < 100) found.push(`${name}: its plot is ${Math.round(p.height)} px tall, ending ${Math.round(p.bottom - box.bottom)} px past its panel`);
+              }
+            }
+            return found;
+          })).map((f) => `${id}/${step}: ${f}`),
+        );
+      }
+    }
+    expect(faults).toEqual([]);
+  });
+
   test('a link to a step opens it; keys are ignored while typing; overview, help and black screen', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'hermite');
@@ -43,6 +83,12 @@ test.describe('presentation mode', () => {
     expect(size).toBeGreaterThanOrEqual(28);
     await page.keyboard.press('o');
     await expect(page.locator('[data-role="layer-overview"]')).toBeVisible();
+    // The overview starts on the lesson being shown, and its text grows with the screen as the stage's does.
+    await expect(page.locator('[data-lesson-card="hermite"]')).toBeFocused();
+    const layerFont = () => page.locator('.present-layer').evaluate((l) => parseFloat(getComputedStyle(l).fontSize));
+    const at1280 = await layerFont();
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    expect(await layerFont()).toBeCloseTo(at1280 * 1.5, 0);
     await page.locator('[data-lesson-card="bezier"]').click();
     await expect(page).toHaveURL(/#\/bezier\/1$/);
     await page.keyboard.press('b');
@@ -51,6 +97,7 @@ test.describe('presentation mode', () => {
     await expect(page.locator('[data-role="layer-black"]')).toHaveCount(0);
     await page.keyboard.press('?');
     await expect(page.locator('[data-role="layer-help"]')).toContainText('PageDown');
+    await expect(page.locator('[data-role="layer-help"]')).toBeFocused();
     await page.keyboard.press('Escape');
     await expect(page.locator('[data-role="layer-help"]')).toHaveCount(0);
     await page.keyboard.press('Escape');

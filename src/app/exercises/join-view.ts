@@ -55,7 +55,7 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
   const markLayer = svg('g', { class: 'jv-marks', 'aria-hidden': 'true' });
   const handleLayer = svg('g', { class: 'handles' });
   plot.append(gridLayer, curveLayer, markLayer, handleLayer);
-  trackScreenScale(plot, W);
+  trackScreenScale(plot);
   const help = el('figcaption', { className: 'jv-help', attrs: { id: captionId }, text: 'Drag P₂(0) and the tip of P₂′(0): they snap to halves and fill in the fields. Or focus one and use the arrow keys (Shift: steps of 2), or type the values.' });
   const figure = el('figure', { className: 'jv-figure' }, plot, help);
   const errors = el('div', { className: 'jv-errors', attrs: { 'data-role': 'field-errors', id: `${id}-field-errors` } });

@@ -318,7 +318,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
 
   let drawnScene: CurveScene | null = null;
   // Sizes change at rest (a drag holds them): the curves and handles are drawn again for them.
-  const stopScaleTracking = trackScreenScale(plot, W, (unitsPerPx) => {
+  const stopScaleTracking = trackScreenScale(plot, (unitsPerPx) => {
     if (unitsPerPx) drawingTolerance = DRAWING_TOLERANCE_PX * unitsPerPx;
     if (!drawnScene || pointer.isDragging()) return;
     readRadii();

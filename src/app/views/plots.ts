@@ -50,7 +50,7 @@ function createPlot(root: HTMLElement, label: string, valueMarks: ValueMarks) {
   const dots = svg('g', { class: 'fn-dots' });
   plot.append(grid, lines, cursor, dots);
   root.append(plot);
-  trackScreenScale(plot, W);
+  trackScreenScale(plot);
   let gridKey = '';
   const gridLines = svg('g');
   const valueLines = svg('g');

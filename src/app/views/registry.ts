@@ -111,18 +111,22 @@ export function setAttrs(node: Element, attrs: Record<string, string | number>):
 }
 
 /**
- * Keeps `--svg-px` on a plot: viewBox units per CSS pixel of its laid-out width (at least 1).
- * Hit targets and labels scale with it, so a plot drawn small on a phone keeps 24 px targets.
- * `rescaled` runs after each change, with the view-box units per CSS pixel, and after the
- * window's, without (a presentation scales its stage). Returns the function that stops it.
+ * Keeps `--svg-px` on a plot: view-box units per CSS pixel as it is drawn (at least 1), by its
+ * width or, where a slide gives it less height than its shape needs, by its height (the drawing
+ * is fitted inside its box). Hit targets and labels scale with it, so a plot drawn small on a
+ * phone or a slide keeps 24 px targets and readable labels. `rescaled` runs after each change,
+ * with the view-box units per CSS pixel, and after the window's, without (a presentation scales
+ * its stage). Returns the function that stops it.
  */
-export function trackScreenScale(plot: SVGSVGElement, viewBoxWidth: number, rescaled?: (unitsPerPx?: number) => void): () => void {
+export function trackScreenScale(plot: SVGSVGElement, rescaled?: (unitsPerPx?: number) => void): () => void {
   const observer = new ResizeObserver(([entry]) => {
-    const width = entry?.contentRect.width ?? 0;
-    if (width <= 0) return;
+    const { width, height } = entry?.contentRect ?? { width: 0, height: 0 };
+    if (width <= 0 || height <= 0) return;
+    const box = plot.viewBox.baseVal;
+    const unitsPerPx = Math.max(box.width / width, box.height / height);
     // Rounded up: rounded to nearest, a 24-unit target came out at 23.99 px on a 390 px phone.
-    plot.style.setProperty('--svg-px', (Math.ceil(Math.max(1, viewBoxWidth / width) * 1000) / 1000).toFixed(3));
-    rescaled?.(viewBoxWidth / width);
+    plot.style.setProperty('--svg-px', (Math.ceil(Math.max(1, unitsPerPx) * 1000) / 1000).toFixed(3));
+    rescaled?.(unitsPerPx);
   });
   const onWindowResize = () => rescaled?.();
   observer.observe(plot);
