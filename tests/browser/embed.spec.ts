@@ -23,6 +23,8 @@ test.describe('embedding in a course page', () => {
       const height = await page.locator('#hermite').evaluate((f) => parseFloat((f as HTMLIFrameElement).style.height));
       return asked.includes(height) && height > 300;
     }).toBe(true);
+    // Tall enough for all of it: the embed does not scroll inside its frame.
+    await expect.poll(() => page.frames().find((f) => f.url().includes('hermite'))!.evaluate(() => document.documentElement.scrollHeight - innerHeight)).toBeLessThanOrEqual(0);
     // Only the named views are there, and no chrome.
     const frame = page.frameLocator('#hermite');
     await expect(frame.locator('[data-view="curve"]')).toBeVisible();
