@@ -151,7 +151,7 @@ test.describe('exercises', () => {
     await expect(page.locator('[data-role="score"]')).toHaveText(/^Score 100%: every part is right\./);
   });
 
-  test('a syntax error names the column beside the field and keeps what was typed', async ({ page, errors }) => {
+  test('a syntax error names the character beside the field and keeps what was typed', async ({ page, errors }) => {
     void errors;
     await openExercise(page, '/hermite');
     const x = part(page, 'X');
@@ -159,14 +159,38 @@ test.describe('exercises', () => {
     await field.fill('3t^3 - 5t^2 + t + (3');
     const error = x.locator('[data-role="syntax-error"]');
     await expect(error).toBeVisible();
-    await expect(error).toContainText('missing ")" for "(" at column 19');
+    await expect(error).toContainText('missing ")" for "(" at character 19');
     await expect(error.locator('mark')).toHaveText('(');
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     await expect(field).toHaveAttribute('aria-describedby', await error.getAttribute('id') ?? 'missing');
     await field.press('Enter');
-    await expect(feedback(x)).toHaveText('Cannot check yet: missing ")" for "(" at column 19');
+    await expect(feedback(x)).toHaveText('Cannot check yet: missing ")" for "(" at character 19');
     await expect(field).toHaveValue('3t^3 - 5t^2 + t + (3');
     await expect(page.locator('[data-role="score"]')).toContainText('0 checks');
+  });
+
+  test('on a phone, Check brings its message on screen, and on a laptop a focused button stays clear of the top bar', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 390, height: 844 });
+    await openExercise(page, '/lagrange');
+    const l0 = part(page, 'L0');
+    await l0.getByRole('textbox', { name: 'L0(t)' }).fill('t^2 - 3t + 2');
+    await l0.getByRole('button', { name: 'Check' }).click();
+    await expect(feedback(l0)).toContainText('✗');
+    await expect(feedback(l0)).toBeInViewport({ ratio: 0.95 });
+
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openExercise(page, '/lagrange');
+    await page.evaluate(() => scrollTo(0, document.documentElement.scrollHeight));
+    const bar = await page.locator('.topbar').boundingBox();
+    for (let i = 0; i < 14; i++) {
+      await page.keyboard.press('Shift+Tab');
+      const focused = await page.evaluate(() => {
+        const e = document.activeElement as HTMLElement | null;
+        return e && !e.closest('.topbar') ? { top: e.getBoundingClientRect().top, what: `${e.tagName} ${e.textContent?.slice(0, 30)}` } : null;
+      });
+      if (focused) expect(focused.top, focused.what).toBeGreaterThanOrEqual(bar!.y + bar!.height - 1);
+    }
   });
 
   test('progress survives a reload: answers, marks, hints, solution and score', async ({ page, errors }) => {

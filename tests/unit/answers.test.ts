@@ -76,7 +76,7 @@ describe('parsePolynomial reads what students type', () => {
 
   it('reads another variable when asked', () => {
     expect(parsePolynomial('s^2 - 2s', 's')).toEqual(['1', '-2', '0']);
-    expect(parseErrorOf(() => parsePolynomial('t^2', 's')).message).toBe('"t" is not the variable; use s at column 1');
+    expect(parseErrorOf(() => parsePolynomial('t^2', 's')).message).toBe('"t" is not the variable; use s at character 1');
   });
 
   it('returns exact Rationals from parsePolynomialExact', () => {
@@ -88,39 +88,39 @@ describe('parsePolynomial reads what students type', () => {
 
 describe('parse errors say what is wrong and where', () => {
   const cases: [string, string, number][] = [
-    ['(t+1))', 'unexpected ")" at column 6', 6],
-    ['3t^3 + t)', 'unexpected ")" at column 9', 9],
-    ['2+', 'expected a number, t or "(" at column 3', 3],
-    ['2+*3', 'unexpected "*" at column 3', 3],
-    ['(t+1', 'missing ")" for "(" at column 1', 1],
-    ['2((t+1)', 'missing ")" for "(" at column 2', 2],
-    ['3t+x', '"x" is not the variable; use t at column 4', 4],
-    ['sin t', '"sin" is not the variable; use t at column 1', 1],
-    ['1/(t-1)', 'you can divide only by a number, not by an expression in t at column 2', 2],
-    ['t/0', 'division by zero at column 3', 3],
-    ['t^31', 'a power must be a whole number from 0 to 30 at column 3', 3],
-    ['t^-1', 'a power must be a whole number from 0 to 30 at column 3', 3],
-    ['t^(1/2)', 'a power must be a whole number from 0 to 30 at column 3', 3],
-    ['t⁻¹', 'a power must be a whole number from 0 to 30 at column 2', 2],
-    ['2^t', 'a power must be a whole number from 0 to 30 at column 3', 3],
-    ['(t^10)^4', 'the degree would be over 30 at column 8', 8],
-    ['t^20 t^20', 'the degree would be over 30 at column 6', 6],
-    ['2 3', 'missing an operator between "2" and "3" at column 3', 3],
-    ['t2', 'write the number before t (2t), or use ^ for a power (t^2) at column 2', 2],
-    ['0,5t', '"," is not allowed; write decimals with a point, as in 0.5 at column 2', 2],
-    ['1.2.3', 'a number has a second "." at column 4', 4],
-    ['.', '"." must be part of a number, such as 0.5 or .5 at column 1', 1],
-    ['y = t', '"y" is not the variable; use t at column 1', 1],
-    ['t = 1', '"=" is not needed; type only the right-hand side at column 3', 3],
-    ['[t+1]', '"[" is not allowed; use ( and ) for brackets at column 1', 1],
-    ['t $ 1', '"$" is not allowed at column 3', 3],
-    ['−−²', 'unexpected "²" at column 3', 3],
+    ['(t+1))', 'unexpected ")" at character 6', 6],
+    ['3t^3 + t)', 'unexpected ")" at character 9', 9],
+    ['2+', 'expected a number, t or "(" at character 3', 3],
+    ['2+*3', 'unexpected "*" at character 3', 3],
+    ['(t+1', 'missing ")" for "(" at character 1', 1],
+    ['2((t+1)', 'missing ")" for "(" at character 2', 2],
+    ['3t+x', '"x" is not the variable; use t at character 4', 4],
+    ['sin t', '"sin" is not the variable; use t at character 1', 1],
+    ['1/(t-1)', 'you can divide only by a number, not by an expression in t at character 2', 2],
+    ['t/0', 'division by zero at character 3', 3],
+    ['t^31', 'a power must be a whole number from 0 to 30 at character 3', 3],
+    ['t^-1', 'a power must be a whole number from 0 to 30 at character 3', 3],
+    ['t^(1/2)', 'a power must be a whole number from 0 to 30 at character 3', 3],
+    ['t⁻¹', 'a power must be a whole number from 0 to 30 at character 2', 2],
+    ['2^t', 'a power must be a whole number from 0 to 30 at character 3', 3],
+    ['(t^10)^4', 'the degree would be over 30 at character 8', 8],
+    ['t^20 t^20', 'the degree would be over 30 at character 6', 6],
+    ['2 3', 'missing an operator between "2" and "3" at character 3', 3],
+    ['t2', 'write the number before t (2t), or use ^ for a power (t^2) at character 2', 2],
+    ['0,5t', '"," is not allowed; write decimals with a point, as in 0.5 at character 2', 2],
+    ['1.2.3', 'a number has a second "." at character 4', 4],
+    ['.', '"." must be part of a number, such as 0.5 or .5 at character 1', 1],
+    ['y = t', '"y" is not the variable; use t at character 1', 1],
+    ['t = 1', '"=" is not needed; type only the right-hand side at character 3', 3],
+    ['[t+1]', '"[" is not allowed; use ( and ) for brackets at character 1', 1],
+    ['t $ 1', '"$" is not allowed at character 3', 3],
+    ['−−²', 'unexpected "²" at character 3', 3],
   ];
   it.each(cases)('%s', (input, message, column) => {
     const e = parseErrorOf(() => parsePolynomial(input));
     expect(e.message).toBe(message);
     expect(e.column).toBe(column);
-    expect(e.detail).toBe(message.replace(/ at column \d+$/, ''));
+    expect(e.detail).toBe(message.replace(/ at character \d+$/, ''));
   });
 
   it('is a typed SplineError', () => {
@@ -138,7 +138,7 @@ describe('parse errors say what is wrong and where', () => {
     }
   });
 
-  it('counts columns in characters as the student sees them', () => {
+  it('counts the position in characters as the student sees them', () => {
     expect(parseErrorOf(() => parsePolynomial('t³ − x')).column).toBe(6);
   });
 });
@@ -158,14 +158,14 @@ describe('parseNumber reads matrix and vector fields exactly', () => {
     expect(parseNumber(input).toString()).toBe(value);
   });
 
-  it('rejects what is not a number, with a column', () => {
-    expect(parseErrorOf(() => parseNumber('1//2')).message).toBe('unexpected "/" at column 3');
-    expect(parseErrorOf(() => parseNumber('/2')).message).toBe('unexpected "/" at column 1');
-    expect(parseErrorOf(() => parseNumber('1/')).message).toBe('expected a number at column 3');
+  it('rejects what is not a number, with its position', () => {
+    expect(parseErrorOf(() => parseNumber('1//2')).message).toBe('unexpected "/" at character 3');
+    expect(parseErrorOf(() => parseNumber('/2')).message).toBe('unexpected "/" at character 1');
+    expect(parseErrorOf(() => parseNumber('1/')).message).toBe('expected a number at character 3');
     expect(parseErrorOf(() => parseNumber('t')).message).toBe(
-      '"t" is not a number; enter a number such as 3, −1/2 or 0.5 at column 1',
+      '"t" is not a number; enter a number such as 3, −1/2 or 0.5 at character 1',
     );
-    expect(parseErrorOf(() => parseNumber('1/0')).message).toBe('division by zero at column 3');
+    expect(parseErrorOf(() => parseNumber('1/0')).message).toBe('division by zero at character 3');
     expect(parseErrorOf(() => parseNumber('')).message).toMatch(/^the entry is empty/);
   });
 });
@@ -387,7 +387,7 @@ describe('checkPolynomial explains wrong answers', () => {
   it('returns syntax errors instead of throwing', () => {
     expect(checkPolynomial('3t^3 - 5t^2 + t +', [3, -5, 1, 3])).toEqual({
       correct: false,
-      message: 'expected a number, t or "(" at column 18',
+      message: 'expected a number, t or "(" at character 18',
       column: 18,
     });
     expect(checkPolynomial('', [1]).correct).toBe(false);
@@ -509,6 +509,14 @@ describe('checkMatrix recognises the classic mistakes', () => {
       it('missing-half', () => {
         expect(checkMatrix(scaleEntries(E, TWO), E).mistake).toBe('missing-half');
       });
+      it('no forgotten factor for a lone number: it has no matrix in front of it', () => {
+        for (const [typed, expected] of [['1', '1/2'], ['1', '3'], ['3/2', '1/2']] as const) {
+          const r = checkMatrix([[typed]], [[expected]]);
+          expect(r.correct).toBe(false);
+          expect(r.mistake).toBeUndefined();
+          expect(r.message).not.toMatch(/factor|matrix|vector/);
+        }
+      });
       it('missing-three, whole matrix and any set of rows or columns', () => {
         expect(checkMatrix(scaleEntries(E, THIRD), E)).toMatchObject({ mistake: 'missing-three' });
         for (const rows of subsets(4)) {
@@ -574,17 +582,17 @@ describe('checkMatrix recognises the classic mistakes', () => {
     input[0]![0] = '';
     const r = checkMatrix(input, E);
     expect(r.correct).toBe(false);
-    expect(r.message).toContain('row 2, column 3: expected a number at column 4');
+    expect(r.message).toContain('row 2, column 3: expected a number at character 4');
     expect(r.message).toContain('Fill in row 1, column 1');
     expect(r.entries[1]![2]).toBe(false);
     expect(r.entries[0]![0]).toBe(false);
     expect(score(r.entries)).toBe(14 / 16);
     expect(r.invalid).toEqual([
       { row: 1, column: 1, at: 1, message: expect.stringMatching(/^the entry is empty/) },
-      { row: 2, column: 3, at: 4, message: 'expected a number at column 4' },
+      { row: 2, column: 3, at: 4, message: 'expected a number at character 4' },
     ]);
     input[1]![2] = '*/2';
-    expect(checkMatrix(input, E).message).toContain('row 2, column 3: unexpected "*" at column 1');
+    expect(checkMatrix(input, E).message).toContain('row 2, column 3: unexpected "*" at character 1');
   });
 
   it('reports a wrong shape clearly', () => {
@@ -755,7 +763,7 @@ describe('checkVector and score', () => {
   it('reports a wrong length and unreadable entries', () => {
     expect(checkVector(['1', '2'], abcd).message).toBe('The vector should have 4 entries; yours has 2.');
     const r = checkVector(['3', '-5', '1', 'x'], abcd);
-    expect(r.message).toBe('Cannot read entry 4: "x" is not a number; enter a number such as 3, −1/2 or 0.5 at column 1.');
+    expect(r.message).toBe('Cannot read entry 4: "x" is not a number; enter a number such as 3, −1/2 or 0.5 at character 1.');
     expect(r.entries).toEqual([true, true, true, false]);
   });
   it('score is the fraction of entries right', () => {

@@ -11,6 +11,7 @@ import {
   deCasteljau,
   evalPolyExact,
   lagrangeExact,
+  POLYNOMIAL_EXAMPLES,
   readNumber,
   readPolynomial,
   trimPoly,
@@ -134,6 +135,17 @@ describe('variants', () => {
     }
   });
 
+  it('the examples beside a polynomial field answer no part of any variant', () => {
+    for (const e of allExercises()) {
+      for (let seed = 0; seed < 60; seed++) {
+        for (const part of e.generate(seed).parts) {
+          if (part.kind !== 'polynomial') continue;
+          for (const example of POLYNOMIAL_EXAMPLES) expect(grade(part, example).correct, `${e.id} seed ${seed} ${part.id}: ${example}`).toBe(false);
+        }
+      }
+    }
+  });
+
   it('answers stay readable: small numbers with denominators of at most 48', () => {
     for (const e of allExercises()) {
       for (let seed = 0; seed < 60; seed++) {
@@ -231,7 +243,7 @@ describe('feedback names the constraint and the mistake', () => {
   it('a syntax error is not an attempt: the message names the column', () => {
     const g = grade(poly('hermite', 'X'), '3t^3 - 5t^2 + t + (3');
     expect(g).toMatchObject({ correct: false, unreadable: true, column: 19 });
-    expect(g.message).toBe('missing ")" for "(" at column 19');
+    expect(g.message).toBe('missing ")" for "(" at character 19');
     expect(grade(grid('hermite', 'coefficients'), [['3'], ['-5'], ['1'], ['']])).toMatchObject({ unreadable: true, message: 'Fill in entry 4.' });
   });
 

@@ -181,7 +181,7 @@ export function gradePolynomial(input: string, spec: PolynomialSpec): Grade {
   const degree = p.length === 1 && p[0]!.isZero() ? 0 : p.length - 1;
   const degreeOk = degree <= spec.degree;
   const sentences = failed.slice(0, 3).map(({ c, value }) => `Your ${conditionName(spec.name, c)} = ${plain(value)}; it must be ${plain(c.value)}.`);
-  if (failed.length > 3) sentences.push(`${failed.length - 3} more conditions fail.`);
+  if (failed.length > 3) sentences.push(failed.length === 4 ? 'One more condition fails.' : `${failed.length - 3} more conditions fail.`);
   if (!degreeOk) {
     sentences.push(
       failed.length === 0
@@ -264,7 +264,9 @@ export function explainConstraintRows(
       return story ? [story] : [];
     });
     if (stories.length === 0) return null;
-    return stories.slice(0, 2).join(' ') + (stories.length > 2 ? ` Rows ${listWords(values.map((_, i) => i).filter((i) => !entries[i]!.every(Boolean)).slice(2).map((i) => String(i + 1)))} are wrong too.` : '');
+    const more = values.map((_, i) => i).filter((i) => !entries[i]!.every(Boolean)).slice(2).map((i) => String(i + 1));
+    const tail = more.length === 1 ? ` Row ${more[0]} is wrong too.` : more.length > 1 ? ` Rows ${listWords(more)} are wrong too.` : '';
+    return stories.slice(0, 2).join(' ') + (stories.length > 2 ? tail : '');
   };
 }
 

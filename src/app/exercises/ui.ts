@@ -5,7 +5,7 @@
  * are announced in live regions. Progress is saved after every action. A grid part with a
  * figure (the continuity exercise) can also be answered by dragging in it: join-view.ts.
  */
-import { ParseError, polyToTeX, readPolynomial } from '../../core';
+import { POLYNOMIAL_EXAMPLES, ParseError, polyToTeX, readPolynomial } from '../../core';
 import { download } from '../export';
 import { getLesson } from '../lesson';
 import { breakableList, renderTeX } from '../tex';
@@ -110,7 +110,7 @@ function polynomialWidget(part: PolynomialPart, id: string): Widget {
     input.removeAttribute('aria-invalid');
     input.setAttribute('aria-describedby', `${id}-preview`);
     if (text.trim() === '') {
-      preview.replaceChildren(el('span', { className: 'ex-muted', text: 'Type a polynomial in t, such as 3t^3 - 5t^2 + t + 3 or (t-1)(t-2)/2, to see it typeset here.' }));
+      preview.replaceChildren(el('span', { className: 'ex-muted', text: `Type a polynomial in t, such as ${POLYNOMIAL_EXAMPLES.join(' or ')}, to see it typeset here.` }));
       return;
     }
     try {
@@ -305,6 +305,8 @@ function partView(part: ExercisePart, index: number, total: number, actions: Par
     showGrade(grade);
     actions.check(answer, grade);
     showStatus();
+    // On a phone the message can land below the screen, under the part's buttons.
+    feedback.scrollIntoView({ block: 'nearest' });
   });
   hintButton.addEventListener('click', () => {
     actions.hint();

@@ -324,7 +324,7 @@ function diagnose(input: readonly (readonly string[])[], E: Rational[][], labels
       else sentences.push(`Fill in ${listWords(empty)}.`);
     }
     unreadable.slice(0, 3).forEach((u) => sentences.push(`Cannot read ${u}.`));
-    if (unreadable.length > 3) sentences.push(`${unreadable.length - 3} more entries cannot be read.`);
+    if (unreadable.length > 3) sentences.push(unreadable.length === 4 ? 'One more entry cannot be read.' : `${unreadable.length - 3} more entries cannot be read.`);
     return { correct: false, entries, message: sentences.join(' '), invalid };
   }
 
@@ -379,10 +379,12 @@ function diagnose(input: readonly (readonly string[])[], E: Rational[][], labels
       return fail('column-swap', `Columns ${p + 1} and ${q + 1} are swapped.`, { columns: one([p, q]) });
     }
   }
+  // A factor forgotten in front of a matrix or a vector: a lone number has no factor in front to forget.
+  const several = R * C > 1;
   // The ½ in front of the matrix forgotten: every entry doubled.
   const TWO = Rational.of(2n);
   const THREE = Rational.of(3n);
-  if (all((i, j) => E[i]![j]!.mul(TWO))) {
+  if (several && all((i, j) => E[i]![j]!.mul(TWO))) {
     return fail(
       'missing-half',
       `Each entry should be half of yours: is the factor 1/2 in front of the ${vector ? 'vector' : 'matrix'} missing?`,
@@ -390,16 +392,16 @@ function diagnose(input: readonly (readonly string[])[], E: Rational[][], labels
   }
   // A factor 3 forgotten: everywhere, or in whole rows, or in whole columns.
   const third = (i: number, j: number) => E[i]![j]!.div(THREE);
-  if (all(third)) {
+  if (several && all(third)) {
     return fail('missing-three', 'Each entry should be 3 times yours: a factor 3 is missing.');
   }
   const rowThird = (i: number) => T[i]!.every((s, j) => matches(s, third(i, j)));
-  if (wrongRows.every(rowThird)) {
+  if (several && wrongRows.every(rowThird)) {
     const which = vector ? `${wrongRows.length === 1 ? 'Entry' : 'Entries'} ${listWords(one(wrongRows).map(String))}` : `${wrongRows.length === 1 ? 'Row' : 'Rows'} ${listWords(one(wrongRows).map(String))}`;
     return fail('missing-three', `${which} should be 3 times yours: a factor 3 is missing there.`, { rows: one(wrongRows) });
   }
   const colThird = (j: number) => T.every((row, i) => matches(row[j]!, third(i, j)));
-  if (!vector && wrongCols.every(colThird)) {
+  if (several && !vector && wrongCols.every(colThird)) {
     const which = `${wrongCols.length === 1 ? 'Column' : 'Columns'} ${listWords(one(wrongCols).map(String))}`;
     return fail('missing-three', `${which} should be 3 times yours: a factor 3 is missing there.`, { columns: one(wrongCols) });
   }

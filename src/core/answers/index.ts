@@ -1,6 +1,7 @@
 /** Self-study exercises: reading what a student types, and marking it. */
 export {
   MAX_POLYNOMIAL_DEGREE,
+  POLYNOMIAL_EXAMPLES,
   ParseError,
   parseNumber,
   parsePolynomial,

@@ -22,6 +22,9 @@ export const MAX_POLYNOMIAL_DEGREE = 30;
 /** Deepest nesting of parentheses and powers accepted (keeps the recursion bounded). */
 const MAX_DEPTH = 100;
 /** Numerators and denominators must stay below 2^MAX_BITS (about 1,200 digits). */
+/** How a typed polynomial may look, for the help beside a field: no exercise's answer (tests/unit/exercises.test.ts). */
+export const POLYNOMIAL_EXAMPLES = ['2t^3 - t + 4', '(t+1)(t-3)/4'] as const;
+
 const MAX_BITS = 4096n;
 const LIMIT = 1n << MAX_BITS;
 
@@ -34,7 +37,7 @@ export class ParseError extends SplineError {
   readonly column: number;
   readonly detail: string;
   constructor(detail: string, column: number, withColumn = true) {
-    super('bad-argument', withColumn ? `${detail} at column ${column}` : detail);
+    super('bad-argument', withColumn ? `${detail} at character ${column}` : detail);
     this.name = 'ParseError';
     this.column = column;
     this.detail = detail;
@@ -422,7 +425,7 @@ export function readPolynomial(input: string, variable = 't'): PolynomialReading
   if (!/^\p{L}+$/u.test(variable)) {
     throw new SplineError('bad-argument', `The variable must be a letter such as t, not ${show(variable)}.`);
   }
-  return read(input, { variable, atomWords: `a number, ${variable} or "("` }, `the answer is empty; enter a polynomial in ${variable}, such as 3${variable}^3 - 5${variable}^2 + ${variable} + 3`);
+  return read(input, { variable, atomWords: `a number, ${variable} or "("` }, `the answer is empty; enter a polynomial in ${variable}, such as ${POLYNOMIAL_EXAMPLES[0].replaceAll('t', variable)}`);
 }
 
 /** Exact coefficients of a typed polynomial, highest degree first; throws ParseError. */
