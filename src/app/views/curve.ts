@@ -60,6 +60,8 @@ let viewCount = 0;
 function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const figure = el('figure', { className: 'curve-figure' });
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'curve-svg', role: 'group' });
+  // Its box keeps the drawing's shape wherever a slide sizes it by height: a wider box would show what lies past the view box.
+  plot.style.aspectRatio = `${W} / ${H}`;
   const title = svg('title');
   const defs = svg('defs');
   plot.append(title, defs);

@@ -44,6 +44,7 @@ type ValueMarks = 'zero and one' | 'steps';
 
 function createPlot(root: HTMLElement, label: string, valueMarks: ValueMarks) {
   const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'fn-plot', role: 'img', 'aria-label': label });
+  plot.style.aspectRatio = `${W} / ${H}`; // as the curve's (curve.ts)
   const grid = svg('g', { class: 'grid' });
   const lines = svg('g', { class: 'fn-lines' });
   const cursor = svg('line', { class: 'fn-cursor', y1: PAD.top, y2: H - PAD.bottom });
