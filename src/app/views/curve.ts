@@ -26,6 +26,8 @@ const frameFor = (bounds: [number, number, number, number]): Frame => fitFrame(b
  * a phone (the comparison's four curves took 475 points a frame at 0.1 of a unit).
  */
 const DRAWING_TOLERANCE_PX = 0.2;
+/** The height, in view-box units, of the row the x axis labels take at the plot's bottom. */
+const X_LABEL_ROW = 30;
 /** The t marker's radius, in view-box units. */
 const MARKER_R = 7;
 
@@ -207,6 +209,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
       const [, sy] = toScreen(frame, [0, y]);
       lines.push(`M0 ${sy.toFixed(1)}H${W}`);
+      // The x labels' row has the bottom: a y label there would sit on the first of them.
+      if (sy - 3 > H - X_LABEL_ROW) continue;
       const t = svg('text', { x: 4, y: sy - 3, class: 'tick' });
       t.textContent = formatNumber(y);
       labels.push(t);
