@@ -156,9 +156,17 @@ test.describe('exercises', () => {
     await openExercise(page, '/hermite');
     const x = part(page, 'X');
     const field = x.getByRole('textbox', { name: 'X(t)' });
+    const check = x.getByRole('button', { name: 'Check' });
+    await field.fill('3t^3 - 5t^2 + t');
+    await expect(x.locator('[data-role="preview"] .katex')).toBeVisible();
+    const buttonsAt = (await check.boundingBox())!.y;
     await field.fill('3t^3 - 5t^2 + t + (3');
     const error = x.locator('[data-role="syntax-error"]');
     await expect(error).toBeVisible();
+    // The message takes the preview's place, right under the field, and nothing below it moves.
+    await expect(x.locator('[data-role="preview"]')).toBeHidden();
+    expect((await error.boundingBox())!.y - ((await field.boundingBox())!.y + (await field.boundingBox())!.height)).toBeLessThan(16);
+    expect((await check.boundingBox())!.y).toBeCloseTo(buttonsAt, 0);
     await expect(error).toContainText('missing ")" for "(" at character 19');
     await expect(error.locator('mark')).toHaveText('(');
     await expect(field).toHaveAttribute('aria-invalid', 'true');

@@ -100,6 +100,8 @@ function polynomialWidget(part: PolynomialPart, id: string): Widget {
     const at = Math.min(e.column - 1, chars.length);
     const echo = el('code', { className: 'ex-echo' }, chars.slice(0, at).join(''), el('mark', { text: chars[at] ?? ' ' }), chars.slice(at + 1).join(''));
     error.replaceChildren(el('span', { text: `${e.message}: ` }), echo);
+    // In the preview's place, right under the field: nothing below moves.
+    preview.hidden = true;
     error.hidden = false;
     input.setAttribute('aria-invalid', 'true');
     input.setAttribute('aria-describedby', `${id}-error`);
@@ -107,6 +109,7 @@ function polynomialWidget(part: PolynomialPart, id: string): Widget {
   const refresh = () => {
     const text = input.value;
     error.hidden = true;
+    preview.hidden = false;
     input.removeAttribute('aria-invalid');
     input.setAttribute('aria-describedby', `${id}-preview`);
     if (text.trim() === '') {
