@@ -73,7 +73,7 @@ test.describe('exercises', () => {
     await field.fill('(t-1)(t-2)/2');
     await field.press('Enter');
     await expect(feedback(l0)).toContainText('✓ Correct.');
-    await expect(l0.locator('[data-role="part-status"]')).toHaveText('✓ right');
+    await expect(l0.locator('[data-role="part-status"]')).toHaveText('✓ solved');
     for (const i of [1, 2]) {
       const p = part(page, `L${i}`);
       await p.getByRole('textbox', { name: `L${i}(t)` }).fill(polyToText(basis[i]!));
@@ -353,7 +353,7 @@ test.describe('exercises', () => {
     await expect(feedback(g0)).toContainText('✓ Correct: the join is G⁰, P₂(0) = P₁(1) = (2, 2).');
     await expect(feedback(g0)).toContainText('G⁰ and C⁰ are the same condition');
     await expect(g0.locator('td[data-mark="ok"]')).toHaveCount(2);
-    await expect(g0.locator('[data-role="part-status"]')).toHaveText('✓ right');
+    await expect(g0.locator('[data-role="part-status"]')).toHaveText('✓ solved');
 
     const c1 = part(page, 'c1');
     const c1Start = c1.locator('.handle[data-id="start"]');

@@ -12,6 +12,7 @@ import {
   evalPolyExact,
   lagrangeExact,
   POLYNOMIAL_EXAMPLES,
+  Rational,
   readNumber,
   readPolynomial,
   trimPoly,
@@ -22,7 +23,8 @@ import { hermiteGiven } from '../../src/app/exercises/hermite';
 import { lagrangePoints } from '../../src/app/exercises/lagrange';
 import { bsplineGiven, segmentsMoved } from '../../src/app/exercises/bspline';
 import { Random } from '../../src/app/exercises/random';
-import { segmentCoefficients } from '../../src/app/model/cubic';
+import { texFactor, texSignedSum } from '../../src/app/exercises/grade';
+import { describeOperation, segmentCoefficients } from '../../src/app/model/cubic';
 import {
   PROGRESS_VERSION,
   RESET_NOTICE_CORRUPT,
@@ -133,6 +135,28 @@ describe('variants', () => {
         }
       }
     }
+  });
+
+  it('worked sums write a negative term with a minus and a negative factor in parentheses', () => {
+    expect(texSignedSum([{ coefficient: '1/2', times: '3' }, { coefficient: '-1/8', times: '0' }, { coefficient: 2, times: '(-1)' }])).toBe('\\tfrac{1}{2}\\cdot 3 - \\tfrac{1}{8}\\cdot 0 + 2\\cdot (-1)');
+    expect(texSignedSum([{ coefficient: -3, times: 'x' }])).toBe('-3\\cdot x');
+    expect([texFactor(-1), texFactor('-1/2'), texFactor(4)]).toEqual(['(-1)', '(-\\tfrac{1}{2})', '4']);
+    // No variant's hints or solutions add a negative term with a plus, or multiply straight into a minus.
+    for (const e of allExercises()) {
+      for (let seed = 0; seed < 20; seed++) {
+        for (const part of e.generate(seed).parts) {
+          const texts = JSON.stringify([part.hints, part.solution]);
+          expect(texts, `${e.id} seed ${seed} ${part.id}`).not.toMatch(/\+ -|\\\\cdot -/);
+        }
+      }
+    }
+  });
+
+  it('a row operation reads as written by hand: a change of sign is "−R", a factor of 1 is left out', () => {
+    const step = (operation: Parameters<typeof describeOperation>[0]['operation']) => describeOperation({ operation, left: [], right: [] });
+    expect(step({ kind: 'scale', row: 1, factor: Rational.of(-1n) })).toBe('R_{2} \\leftarrow -R_{2}');
+    expect(step({ kind: 'scale', row: 0, factor: Rational.of(1n, 2n) })).toBe(`R_{1} \\leftarrow ${Rational.of(1n, 2n).toTeX()}\\,R_{1}`);
+    expect(step({ kind: 'add', target: 3, source: 0, factor: Rational.of(-1n) })).toBe('R_{4} \\leftarrow R_{4} - R_{1}');
   });
 
   it('the examples beside a polynomial field answer no part of any variant', () => {

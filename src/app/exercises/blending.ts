@@ -16,7 +16,7 @@ import {
   type Rational,
 } from '../../core';
 import { texLabelText } from '../tex';
-import { conditionName, plain, subscript, texNumber } from './grade';
+import { conditionName, plain, subscript, texFactor, texNumber, texSignedSum } from './grade';
 import { XY_COLUMNS, gridPart, labels, polynomialPart } from './parts';
 import { Random } from './random';
 import { defineExercise, type ExercisePart } from './registry';
@@ -84,7 +84,7 @@ function partsFor(given: BlendingGiven): ExercisePart[] {
     );
   });
   const names = family.geometry.map((_, j) => blendingName(kind, j).tex);
-  const sumTeX = (k: number) => given.geometry.map((p, j) => `${texNumber(weights[j]!)}\\cdot ${p[k]! < 0 ? `(${p[k]})` : p[k]}`).join(' + ');
+  const sumTeX = (k: number) => texSignedSum(given.geometry.map((p, j) => ({ coefficient: weights[j]!, times: texFactor(p[k]!) })));
   const evaluate = gridPart(
     {
       id: 'point',

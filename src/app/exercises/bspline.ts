@@ -4,7 +4,7 @@
  * step by step (core bsplineBasis).
  */
 import { bsplineBasis, findSpan, rational, type Rational } from '../../core';
-import { listWords, plain, subscript, texNumber } from './grade';
+import { listWords, plain, subscript, texFactor, texNumber, texSignedSum } from './grade';
 import { gridPart, labels } from './parts';
 import { Random } from './random';
 import { defineExercise, type ChoicePart, type ExercisePart, type Grade } from './registry';
@@ -109,7 +109,7 @@ function basisParts(given: BsplineGiven): ExercisePart[] {
     const right = rational(1).sub(ramp(j + 1, j + q + 1));
     const formula = `N_{${j},${q}}(t) = \\frac{t - t_{${j}}}{t_{${j + q}} - t_{${j}}}\\,N_{${j},${q - 1}}(t) + \\frac{t_{${j + q + 1}} - t}{t_{${j + q + 1}} - t_{${j + 1}}}\\,N_{${j + 1},${q - 1}}(t)`;
     const weights = `\\frac{${tShown} - ${knots[j]}}{${knots[j + q]} - ${knots[j]}} = ${texNumber(left)}$ and $\\frac{${knots[j + q + 1]} - ${tShown}}{${knots[j + q + 1]} - ${knots[j + 1]}} = ${texNumber(right)}`;
-    const sum = `${name(j, q)} = ${texNumber(left)}\\cdot ${texNumber(N(j, q - 1))} + ${texNumber(right)}\\cdot ${texNumber(N(j + 1, q - 1))} = ${texNumber(N(j, q))}`;
+    const sum = `${name(j, q)} = ${texSignedSum([{ coefficient: left, times: texFactor(N(j, q - 1)) }, { coefficient: right, times: texFactor(N(j + 1, q - 1)) }])} = ${texNumber(N(j, q))}`;
     const lines = [
       { tex: formula, note: 'The Cox–de Boor recursion.' },
       { note: `The weights with these knots: $${weights}$.` },

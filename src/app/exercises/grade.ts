@@ -45,6 +45,21 @@ export function texNumber(value: RationalLike): string {
   return `${sign}\\tfrac{${r.num < 0n ? -r.num : r.num}}{${r.den}}`;
 }
 
+/** A number written as a factor after another: in parentheses when negative, "1·(−1)" not "1·−1". */
+export const texFactor = (value: RationalLike): string => (rational(value).sign() < 0 ? `(${texNumber(value)})` : texNumber(value));
+
+/** Terms "c·x" added up with their signs: "½·3 − ⅛·0", not "½·3 + −⅛·0". */
+export function texSignedSum(terms: readonly { coefficient: RationalLike; times: string }[]): string {
+  return terms
+    .map(({ coefficient, times }, i) => {
+      const c = rational(coefficient);
+      const negative = c.sign() < 0;
+      const term = `${texNumber(negative ? c.neg() : c)}\\cdot ${times}`;
+      return i === 0 ? `${negative ? '-' : ''}${term}` : `${negative ? ' - ' : ' + '}${term}`;
+    })
+    .join('');
+}
+
 /** `t³` (plain) for power 3; `t` for 1; `1` for 0. */
 function monomial(power: number): string {
   return power === 0 ? '1' : power === 1 ? 't' : `t${superscript(power)}`;

@@ -4,7 +4,7 @@
  */
 import { lagrangeBasisExact, lagrangeExact, polyToTeX, rational, type Rational } from '../../core';
 import { AXIS_NAMES } from '../format';
-import { subscript, texNumber } from './grade';
+import { subscript, texFactor, texNumber } from './grade';
 import { polynomialPart } from './parts';
 import { Random } from './random';
 import { defineExercise, type PolynomialPart } from './registry';
@@ -70,7 +70,7 @@ function axisPart(axis: number, values: readonly number[], basis: readonly Ratio
     .flatMap((v, i) => (v === 0 ? [] : [`${v < 0 ? '-' : '+'} ${Math.abs(v) === 1 ? '' : Math.abs(v)}\\left(${polyToTeX(basis[i]!)}\\right)`]))
     .join(' ')
     .replace(/^\+ /, '');
-  const power2 = values.map((v, i) => `${v < 0 ? `(${v})` : v}\\cdot ${texNumber(basis[i]![0]!)}`).join(' + ');
+  const power2 = values.map((v, i) => `${texFactor(v)}\\cdot ${texFactor(basis[i]![0]!)}`).join(' + ');
   return polynomialPart(
     {
       id: name,

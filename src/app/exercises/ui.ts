@@ -278,7 +278,7 @@ function partView(part: ExercisePart, index: number, total: number, actions: Par
   };
   const showStatus = () => {
     const r = actions.record();
-    status.textContent = r.solved ? '✓ right' : r.attempts > 0 ? `best ${percent(r.score)}` : '';
+    status.textContent = r.solved ? '✓ solved' : r.attempts > 0 ? `best ${percent(r.score)}` : '';
     status.dataset.state = r.solved ? 'solved' : r.attempts > 0 ? 'tried' : '';
   };
   const showHints = (count: number) => {

@@ -35,7 +35,8 @@ export function describeOperation(step: EliminationStep): string {
     case 'swap':
       return `R_{${op.rows[0] + 1}} \\leftrightarrow R_{${op.rows[1] + 1}}`;
     case 'scale':
-      return `R_{${op.row + 1}} \\leftarrow ${factorTeX(op.factor)}\\,R_{${op.row + 1}}`;
+      // A factor of −1 is a change of sign: "−R₂", not "−1 R₂".
+      return `R_{${op.row + 1}} \\leftarrow ${op.factor.equals(ONE.neg()) ? '-' : `${factorTeX(op.factor)}\\,`}R_{${op.row + 1}}`;
     case 'add': {
       const negative = op.factor.sign() < 0;
       const abs = negative ? op.factor.neg() : op.factor;
