@@ -132,7 +132,7 @@ export function startApp(app: HTMLElement, katexSrc?: string): void {
     const current = steps[step - 1]!;
     const message: PresentMessage = {
       type: 'position', lesson: mounted.lesson.title, step, total: steps.length,
-      title: titleFor(current), notes: current.notes ?? '', ...(steps[step] ? { next: titleFor(steps[step]!) } : {}),
+      title: titleFor(current, mounted.lesson), notes: current.notes ?? '', ...(steps[step] ? { next: titleFor(steps[step]!, mounted.lesson) } : {}),
     };
     channel.postMessage(message);
   };

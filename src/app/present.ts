@@ -52,7 +52,7 @@ export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: num
       badge = el('p', { className: 'step-badge', attrs: { 'data-role': 'step', 'aria-live': 'polite' } });
       root.append(badge);
     }
-    badge.textContent = `${current.title === lesson.title ? lesson.title : `${lesson.title}: ${titleFor(current)}`} · ${step} / ${steps.length}`;
+    badge.textContent = `${current.title === lesson.title ? lesson.title : `${lesson.title}: ${titleFor(current, lesson)}`} · ${step} / ${steps.length}`;
   } else {
     root.querySelector('[data-role="step"]')?.remove();
   }
@@ -110,8 +110,10 @@ const VIEW_TITLES: Record<string, string> = {
   notes: 'what the numbers say',
 };
 
-export function titleFor(step: LessonStep): string {
-  return VIEW_TITLES[step.title] ?? step.title;
+/** A step's title; a step named after a view takes the title the lesson gives that view, as its panel does. */
+export function titleFor(step: LessonStep, lesson: LessonDefinition): string {
+  const ownTitle = lesson.viewTitles?.[step.title as keyof NonNullable<LessonDefinition['viewTitles']>];
+  return ownTitle ?? VIEW_TITLES[step.title] ?? step.title;
 }
 
 /** Scales the stage to fit the window, letterboxed. */

@@ -72,6 +72,14 @@ test.describe('presentation mode', () => {
     expect(faults).toEqual([]);
   });
 
+  test('a step shows the title its panel has in the lesson', async ({ page, errors }) => {
+    void errors;
+    await openLesson(page, 'lagrange');
+    await page.goto('./#/lagrange/2');
+    await expect(page.locator('[data-view="equations"] .panel-title')).toContainText('Building it step by step');
+    await expect(page.locator('[data-role="step"]')).toHaveText('Lagrange interpolation: Building it step by step · 2 / 5');
+  });
+
   test('a link to a step opens it; keys are ignored while typing; overview, help and black screen', async ({ page, errors }) => {
     void errors;
     await openLesson(page, 'hermite');
