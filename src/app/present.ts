@@ -60,7 +60,8 @@ export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: num
 
 /** The stage's text sizes, in px, a panel steps down through before its content scrolls: 20 on the stage is 30 on a 1080p projector. */
 const FITTED_SIZES = [26, 24, 22, 20];
-const fitWatchers = new WeakMap<HTMLElement, ResizeObserver>();
+/** Per lesson root, the fitting of its step: the frame it waits for, then what watches its panels. */
+const fitting = new WeakMap<HTMLElement, { frame: number; watcher?: ResizeObserver }>();
 
 const overflows = (panel: HTMLElement) => panel.scrollHeight > panel.clientHeight + 1 || panel.scrollWidth > panel.clientWidth + 1;
 
@@ -83,20 +84,26 @@ function shrinkToFit(panel: HTMLElement): void {
 function fitPanelText(root: HTMLElement, presenting: boolean): void {
   const panels = [...root.querySelectorAll<HTMLElement>('.views-grid > .panel')];
   for (const panel of panels) panel.style.removeProperty('font-size');
-  fitWatchers.get(root)?.disconnect();
-  fitWatchers.delete(root);
+  const previous = fitting.get(root);
+  if (previous) {
+    cancelAnimationFrame(previous.frame);
+    previous.watcher?.disconnect();
+    fitting.delete(root);
+  }
   if (!presenting) return;
   const shown = panels.filter((p) => !p.classList.contains('step-hidden'));
   // After the frame's layout, with the slide's styles applied (the body's class follows this call).
-  requestAnimationFrame(() => {
-    if (!root.isConnected || root.dataset.presenting !== 'true') return;
-    shown.forEach(shrinkToFit);
-    const watcher = new ResizeObserver((entries) => {
-      for (const panel of new Set(entries.map((e) => e.target.parentElement?.closest<HTMLElement>('.panel')))) if (panel) shrinkToFit(panel);
-    });
-    for (const panel of shown) for (const child of panel.children) watcher.observe(child);
-    fitWatchers.set(root, watcher);
-  });
+  const state: { frame: number; watcher?: ResizeObserver } = {
+    frame: requestAnimationFrame(() => {
+      if (!root.isConnected) return;
+      shown.forEach(shrinkToFit);
+      state.watcher = new ResizeObserver((entries) => {
+        for (const panel of new Set(entries.map((e) => e.target.parentElement?.closest<HTMLElement>('.panel')))) if (panel) shrinkToFit(panel);
+      });
+      for (const panel of shown) for (const child of panel.children) state.watcher.observe(child);
+    }),
+  };
+  fitting.set(root, state);
 }
 
 const VIEW_TITLES: Record<string, string> = {
