@@ -60,8 +60,12 @@ export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: num
 
 /** The stage's text sizes, in px, a panel steps down through before its content scrolls: 20 on the stage is 30 on a 1080p projector. */
 const FITTED_SIZES = [26, 24, 22, 20];
-/** Per lesson root, the fitting of its step: the frame it waits for, then what watches its panels. */
-const fitting = new WeakMap<HTMLElement, { frame: number; watcher?: ResizeObserver }>();
+/** The fitting of a step: the frame it waits for, then what watches its panels. */
+interface StepFitting {
+  frame: number;
+  watcher?: ResizeObserver;
+}
+const fitting = new WeakMap<HTMLElement, StepFitting>();
 
 const overflows = (panel: HTMLElement) => panel.scrollHeight > panel.clientHeight + 1 || panel.scrollWidth > panel.clientWidth + 1;
 
@@ -93,7 +97,7 @@ function fitPanelText(root: HTMLElement, presenting: boolean): void {
   if (!presenting) return;
   const shown = panels.filter((p) => !p.classList.contains('step-hidden'));
   // After the frame's layout, with the slide's styles applied (the body's class follows this call).
-  const state: { frame: number; watcher?: ResizeObserver } = {
+  const state: StepFitting = {
     frame: requestAnimationFrame(() => {
       if (!root.isConnected) return;
       shown.forEach(shrinkToFit);

@@ -8,7 +8,7 @@ import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
 import { writtenAtReadingPace } from '../pointer';
 import { handlePointer, type ViewBoxPoint } from './handle-pointer';
-import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
+import { defineView, el, plotSvg, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 640;
 const H = 480;
@@ -61,9 +61,7 @@ let viewCount = 0;
 
 function createCurveView(root: HTMLElement, ctx: ViewContext) {
   const figure = el('figure', { className: 'curve-figure' });
-  const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'curve-svg', role: 'group' });
-  // Its box keeps the drawing's shape wherever a slide sizes it by height: a wider box would show what lies past the view box.
-  plot.style.aspectRatio = `${W} / ${H}`;
+  const plot = plotSvg(W, H, { class: 'curve-svg', role: 'group' });
   const title = svg('title');
   const defs = svg('defs');
   plot.append(title, defs);

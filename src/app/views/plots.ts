@@ -9,7 +9,7 @@ import { writtenAfterLift } from '../pointer';
 import { renderTeX, texLabelText } from '../tex';
 import type { LessonModel, PlotReading } from '../model/types';
 import { circlePoints, niceStep, pointsAttr } from './frame';
-import { defineView, el, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
+import { defineView, el, plotSvg, setAttr, setAttrs, setHidden, setText, setTexts, svg, trackScreenScale, type ViewContext } from './registry';
 
 const W = 480;
 const H = 260;
@@ -22,6 +22,12 @@ function keptChildren<E extends SVGElement>(group: SVGGElement, count: number, m
   while (group.children.length < count) group.append(make());
   while (group.children.length > count) group.lastChild!.remove();
   return [...group.children] as E[];
+}
+
+/** The multiples of `step` from `lo` to `hi`, rounded so that 0.1 · 3 reads 0.3. */
+function stepsWithin(lo: number, hi: number, step: number): number[] {
+  const first = Math.ceil(lo / step);
+  return Array.from({ length: Math.floor(hi / step) - first + 1 }, (_, i) => Number(((first + i) * step).toPrecision(12)));
 }
 
 interface Series {
@@ -43,8 +49,7 @@ function samplePolynomial(coefficients: readonly number[], [t0, t1]: [number, nu
 type ValueMarks = 'zero and one' | 'steps';
 
 function createPlot(root: HTMLElement, label: string, valueMarks: ValueMarks) {
-  const plot = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'fn-plot', role: 'img', 'aria-label': label });
-  plot.style.aspectRatio = `${W} / ${H}`; // as the curve's (curve.ts)
+  const plot = plotSvg(W, H, { class: 'fn-plot', role: 'img', 'aria-label': label });
   const grid = svg('g', { class: 'grid' });
   const lines = svg('g', { class: 'fn-lines' });
   const cursor = svg('line', { class: 'fn-cursor', y1: PAD.top, y2: H - PAD.bottom });
@@ -63,8 +68,9 @@ function createPlot(root: HTMLElement, label: string, valueMarks: ValueMarks) {
       const values = series.flatMap((s) => s.points.map((p) => p[1]!)).filter(Number.isFinite);
       let lo = Math.min(0, ...values);
       let hi = Math.max(1, ...values);
-      const step = valueMarks === 'steps' ? niceStep(hi - lo, 8) : Number.NaN;
-      const stepped = step > 0 && Number.isFinite(step) && Number.isFinite(lo) && Number.isFinite(hi);
+      // Values too far apart for a finite step keep the 0 and 1 marks.
+      const step = valueMarks === 'steps' ? niceStep(hi - lo, 8) : 0;
+      const stepped = step > 0 && Number.isFinite(step);
       if (stepped) [lo, hi] = [Math.floor(lo / step) * step, Math.ceil(hi / step) * step];
       const pad = (hi - lo) * 0.05;
       lo -= pad;
@@ -80,8 +86,7 @@ function createPlot(root: HTMLElement, label: string, valueMarks: ValueMarks) {
           const x = sx(ticks[i]!).toFixed(1);
           setAttrs(line, { x1: x, x2: x, y1: PAD.top, y2: H - PAD.bottom });
         });
-        const first = Math.ceil(lo / step);
-        const levels = stepped ? Array.from({ length: Math.floor(hi / step) - first + 1 }, (_, i) => Number(((first + i) * step).toPrecision(12))) : [0, 1];
+        const levels = stepped ? stepsWithin(lo, hi, step) : [0, 1];
         keptChildren(valueLines, levels.length, () => svg('line')).forEach((line, i) => {
           const y = sy(levels[i]!).toFixed(1);
           setAttrs(line, { x1: PAD.left, x2: W - PAD.right, y1: y, y2: y, class: levels[i] === 0 || !stepped ? 'axis-lines' : 'grid-lines' });

@@ -80,6 +80,17 @@ export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<
   return node;
 }
 
+/**
+ * A plot's <svg> with a width × height view box, its box kept to that shape: a slide sizes a
+ * plot by the height it has left, and a box of another shape would show what lies past the
+ * view box.
+ */
+export function plotSvg(width: number, height: number, attrs: Record<string, string | number>): SVGSVGElement {
+  const plot = svg('svg', { viewBox: `0 0 ${width} ${height}`, ...attrs });
+  plot.style.aspectRatio = `${width} / ${height}`;
+  return plot;
+}
+
 /** Sets textContent only when it changed (keeps layout work off the drag path). */
 export function setText(node: Node, text: string): void {
   if (node.textContent === text) return;
