@@ -3,7 +3,7 @@ import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { circlePoints, frameFor as fitFrame, niceStep, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
+import { circlePoints, frameFor as fitFrame, hundredths, niceStep, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
 import { writtenAtReadingPace } from '../pointer';
@@ -368,7 +368,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       setAttr(anchor, 'points', `${xy(x, y)} ${xy(x, y)}`);
       if (h.kind === 'tangent' && h.anchor) {
         const [axs, ays] = project(h.anchor);
-        setAttrs(stem, { x1: axs.toFixed(2), y1: ays.toFixed(2), x2: x.toFixed(2), y2: y.toFixed(2) });
+        setAttrs(stem, { x1: hundredths(axs), y1: hundredths(ays), x2: hundredths(x), y2: hundredths(y) });
       }
       setText(label, h.label);
     }
