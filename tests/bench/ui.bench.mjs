@@ -9,7 +9,8 @@
 // Env: DIST (build folder; default a temporary one, removed afterwards), PORT (default: any
 // free port), ROUNDS (measured drags per page, default 3), LOADS (cold loads per page, default 7),
 // ONLY (comma-separated page names), PRIMER_DIR (a local rebuild of the Primer's cubic sketch, see
-// README.md: measured as a reference row, and the embed's budget becomes its figure).
+// README.md: measured as a reference row, and the embed's budget becomes its figure), TURNS (fresh
+// loads each of the Primer and the embed, measured in turns, default 3).
 import { chromium } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
 import { createServer } from 'node:http';
@@ -24,6 +25,7 @@ const root = resolve(here, '../..');
 const ownDist = !process.env.DIST;
 const dist = resolve(process.env.DIST ?? mkdtempSync(join(tmpdir(), 'spline-lab-ui-bench-')));
 const rounds = Math.max(1, Number(process.env.ROUNDS ?? 3));
+const turns = Math.max(1, Number(process.env.TURNS ?? 3));
 const only = process.env.ONLY?.split(',').filter(Boolean);
 /** The report's lines, for RESULTS.md. */
 const report = [];
@@ -205,6 +207,8 @@ function dragPath(x0, y0, moves) {
 }
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+/** The medians of drags' figures (measureDrag), one per kind of work. */
+const medians = (runs) => Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu'].map((k) => [k, median(runs.map((r) => r[k]))]));
 
 async function measureLoad(page) {
   const context = await browser.newContext({ viewport: page.viewport });
@@ -376,12 +380,7 @@ async function measurePage(page) {
     handle: id,
     moved,
     runs,
-    work: median(runs.map((r) => r.work)),
-    script: median(runs.map((r) => r.script)),
-    style: median(runs.map((r) => r.style)),
-    layout: median(runs.map((r) => r.layout)),
-    task: median(runs.map((r) => r.task)),
-    cpu: median(runs.map((r) => r.cpu)),
+    ...medians(runs),
     dropped: framed.dropped,
     worstFrameMs: framed.worstFrameMs,
     frames: framed.frames,
@@ -398,6 +397,34 @@ async function measurePage(page) {
   };
 }
 
+/** One fresh load of a page and the drag of its first handle (as measurePage's last load is dragged). */
+async function dragFreshLoad(page) {
+  const { context, tab } = await measureLoad(page);
+  const measured = await dragFirstHandle(tab);
+  await context.close();
+  return measured;
+}
+
+/**
+ * The embed and the Primer in turns: `turns` fresh loads of each, one after the other, so the
+ * two are measured on the same machine at the same moment. Measured minutes apart (the Primer
+ * first, the embed last), their ratio went from 0.84 to 1.33 between runs of one build, with
+ * the load on the machine. The embed's figure is the median of its turns' drags and its first
+ * load's (measurePage), the Primer's that of its turns.
+ */
+async function measureInTurns(embed) {
+  const primerRuns = [];
+  const embedRuns = [...embed.runs];
+  let primerFramed = null;
+  for (let i = 0; i < turns; i++) {
+    const primer = await measurePrimer();
+    primerRuns.push(...primer.runs);
+    primerFramed ??= primer.framed;
+    if (i > 0) embedRuns.push(...(await dragFreshLoad(embed)).runs);
+  }
+  return { primer: { runs: primerRuns, framed: primerFramed }, embed: { ...embed, runs: embedRuns, ...medians(embedRuns) } };
+}
+
 // ---- run and report ------------------------------------------------------------------------
 const pad = (s, n) => String(s).padEnd(n);
 const padL = (s, n) => String(s).padStart(n);
@@ -412,18 +439,21 @@ try {
     report.push(args.join(' '));
     print(...args);
   };
-  console.log(`Spline Lab UI bench — Chromium ${version}, ${MOVES} awaited pointer moves × ${rounds} rounds per page for the work (median) and 1 more for the frames, ${LOADS} cold loads (median)`);
+  console.log(`Spline Lab UI bench — Chromium ${version}, ${MOVES} awaited pointer moves × ${rounds} rounds per page for the work (median) and 1 more for the frames, ${LOADS} cold loads (median)${primerDir ? `; the embed and the Primer in ${turns} turns of a fresh load each` : ''}`);
   console.log(`${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, load average ${loadavg().map((x) => x.toFixed(1)).join(' ')} at the start\n`);
   const blank = await measureBlank();
   const floor = await measureFloor();
-  const primer = await measurePrimer();
+  let primer = null;
   const results = [];
   for (const page of pages) {
     process.stdout.write(`  ${page.name} …`);
-    const r = await measurePage(page);
+    let r = await measurePage(page);
+    if (page.kind === 'embed' && primerDir) ({ primer, embed: r } = await measureInTurns(r));
     results.push(r);
     process.stdout.write(` ${fmt(r.work)} ms/move\n`);
   }
+  // Without the embed in the run, the Primer is measured once, for the ratios.
+  if (primerDir && !primer) primer = await measurePrimer();
 
   const head = ['page', 'work ms/move', 'script', 'style', 'layout', 'task', 'cpu', 'work@cpu', 'frames', 'dropped', 'worst ms', 'interactive ms', 'painted', 'complete ms', 'long task ms', 'fonts ms', 'KB gz', 'requests'];
   const widths = [20, 12, 7, 6, 7, 6, 6, 9, 7, 8, 9, 15, 8, 12, 13, 9, 7, 9];
@@ -436,7 +466,7 @@ try {
   console.log(`\n${row(head)}`);
   /** A reference page's row: the medians of its drags, and no load figures. */
   const referenceRow = (label, { runs, framed, interactiveMs }) => {
-    const m = Object.fromEntries(['work', 'script', 'style', 'layout', 'task', 'cpu'].map((k) => [k, median(runs.map((b) => b[k]))]));
+    const m = medians(runs);
     console.log(row([label, fmt(m.work), fmt(m.script), fmt(m.style), fmt(m.layout), fmt(m.task), fmt(m.cpu), fmt(atCpu(m)), framed.frames, framed.dropped, fmt(framed.worstFrameMs, 1), interactiveMs === undefined ? '' : fmt(interactiveMs, 0), '', '', '', '', '', '']));
     return m;
   };
@@ -446,7 +476,7 @@ try {
   /** The Primer's work per move for the ratios: as measured here when it was, else the issue's figure. */
   const primerMs = primerRow?.work ?? PRIMER.msPerMove;
   /** The embed's budget: "no more than the reference", the Primer as measured here when it was. */
-  const embedBudget = primerRow ? { ms: primerRow.work, of: 'the Primer measured here' } : { ms: BUDGET.embedMsPerMove, of: `the issue's figure; Primer ${PRIMER.msPerMove}` };
+  const embedBudget = primerRow ? { ms: primerRow.work, of: `the Primer measured here, in ${turns} turns with the embed` } : { ms: BUDGET.embedMsPerMove, of: `the issue's figure; Primer ${PRIMER.msPerMove}` };
   for (const r of results) {
     console.log(row([r.name, fmt(r.work), fmt(r.script), fmt(r.style), fmt(r.layout), fmt(r.task), fmt(r.cpu), fmt(atCpu(r)), r.frames, r.dropped, fmt(r.worstFrameMs, 1), fmt(r.interactiveMs, 0), paintedText(r), fmt(r.completeMs, 0), fmt(r.longestTaskMs, 0), fmt(r.fontsMs, 0), fmt(r.kb, 1), r.requests]));
   }
