@@ -33,10 +33,7 @@ function draw(p0) {
   $('hull').setAttribute('points', `${start} ${c1} ${c2} ${c3}`);
   $('build1').setAttribute('points', a.map(xy).join(' '));
   $('build2').setAttribute('points', b.map(xy).join(' '));
-  $('tangent').setAttribute('x1', f(at[0]));
-  $('tangent').setAttribute('y1', f(at[1]));
-  $('tangent').setAttribute('x2', f(at[0] + (b[1][0] - b[0][0])));
-  $('tangent').setAttribute('y2', f(at[1] + (b[1][1] - b[0][1])));
+  $('tangent').setAttribute('points', `${xy(at)} ${xy([at[0] + (b[1][0] - b[0][0]), at[1] + (b[1][1] - b[0][1])])}`);
   $('marker').setAttribute('points', circle(at, 7, 19));
   $('readout').firstChild.data = `t = 0.4 · B(t) = (${f(at[0] / 154)}, ${f(at[1] / 154)})`;
 }

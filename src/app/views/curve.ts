@@ -3,7 +3,7 @@ import { parseNumberField } from '../input';
 import { AXIS_NAMES, formatExact, formatNumber, formatPoint, pointValueText } from '../format';
 import type { LessonState } from '../lesson';
 import type { CurveScene, CurveShape, Handle } from '../model/types';
-import { circlePoints, frameFor as fitFrame, hundredths, niceStep, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
+import { circlePoints, frameFor as fitFrame, niceStep, pathFromPoints, pointsAttr, toScreen, toWorld, xy, type Frame } from './frame';
 import { createWaiting } from '../waiting';
 import { liveText } from '../live-numbers';
 import { writtenAtReadingPace } from '../pointer';
@@ -100,7 +100,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   /** Where the last arrow key asked a handle to go, until the next drawing shows it. */
   let keyMoved: { id: string; position: number[] } | null = null;
   const handleNodes = new Map<string, SVGGElement>();
-  const handleParts = new WeakMap<SVGGElement, { stem: SVGLineElement; hit: SVGPolygonElement; dot: SVGPolygonElement; anchor: SVGPolylineElement; label: SVGTextElement; marker: SVGMarkerElement }>();
+  const handleParts = new WeakMap<SVGGElement, { stem: SVGPolylineElement; hit: SVGPolygonElement; dot: SVGPolygonElement; anchor: SVGPolylineElement; label: SVGTextElement; marker: SVGMarkerElement }>();
   /** Marker ids are the document's: this view's are set apart by a number of its own. */
   const uid = `curve${viewCount++}`;
   let labelCount = 0;
@@ -145,7 +145,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     let g = handleNodes.get(h.id);
     if (g) return g;
     g = svg('g', { class: `handle handle-${h.kind} ${geometryClass(h.color)}`, tabindex: 0, role: 'slider', 'data-id': h.id, 'aria-roledescription': 'draggable point' });
-    const stem = svg('line', { class: 'handle-stem' });
+    const stem = svg('polyline', { class: 'handle-stem' });
     const hit = svg('polygon', { class: 'handle-hit' });
     const dot = svg('polygon', { class: 'handle-dot' });
     // The label is a marker at a point that moves with the handle: text whose own position
@@ -280,7 +280,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
   }
 
   /** The layer's i-th child as a `tag` element: kept across frames, replaced only if its kind changed. */
-  function childAt<K extends 'line' | 'polyline' | 'polygon'>(layer: SVGGElement, i: number, tag: K): SVGElementTagNameMap[K] {
+  function childAt<K extends 'polyline' | 'polygon'>(layer: SVGGElement, i: number, tag: K): SVGElementTagNameMap[K] {
     const node = layer.children[i];
     if (node?.tagName === tag) return node as SVGElementTagNameMap[K];
     const fresh = svg(tag);
@@ -294,13 +294,10 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     scene.overlays.forEach((o, i) => {
       const pts = o.points.map(project);
       const cls = `overlay overlay-${o.kind}${o.color !== undefined ? ` g${o.color % 4}` : ''}`;
-      if (o.kind === 'vector') {
-        const [a, b] = pts as [[number, number], [number, number]];
-        const line = childAt(overlayLayer, i, 'line');
-        setAttrs(line, { x1: a[0], y1: a[1], x2: b[0], y2: b[1], class: cls, 'marker-end': 'url(#arrow)' });
-      } else {
-        setAttrs(childAt(overlayLayer, i, o.closed ? 'polygon' : 'polyline'), { points: pointsAttr(pts), class: cls });
-      }
+      const node = childAt(overlayLayer, i, o.closed ? 'polygon' : 'polyline');
+      setAttr(node, 'points', pointsAttr(pts));
+      setAttr(node, 'class', cls);
+      setAttr(node, 'marker-end', o.kind === 'vector' ? 'url(#arrow)' : 'none');
     });
     while (overlayLayer.children.length > scene.overlays.length) overlayLayer.lastElementChild!.remove();
   }
@@ -316,7 +313,8 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
     // The velocity is drawn at a third of its length: a cubic's speed is about three times its
     // chord, and the full arrow would leave the plot.
     const tip = project(scene.marker.point.map((v, k) => v + scene.marker!.tangent[k]! / 3));
-    setAttrs(childAt(markerLayer, 0, 'line'), { x1: x, y1: y, x2: tip[0], y2: tip[1], class: 'marker-tangent', 'marker-end': 'url(#arrow)' });
+    // Lines are polylines of two points throughout: one attribute a frame, where a line's ends are four.
+    setAttrs(childAt(markerLayer, 0, 'polyline'), { points: `${xy(x, y)} ${xy(tip[0], tip[1])}`, class: 'marker-tangent', 'marker-end': 'url(#arrow)' });
     setAttrs(childAt(markerLayer, 1, 'polygon'), { points: circlePoints(x, y, MARKER_R, drawingTolerance), class: 'marker-dot', 'data-role': 't-marker' });
   }
 
@@ -368,7 +366,7 @@ function createCurveView(root: HTMLElement, ctx: ViewContext) {
       setAttr(anchor, 'points', `${xy(x, y)} ${xy(x, y)}`);
       if (h.kind === 'tangent' && h.anchor) {
         const [axs, ays] = project(h.anchor);
-        setAttrs(stem, { x1: hundredths(axs), y1: hundredths(ays), x2: hundredths(x), y2: hundredths(y) });
+        setAttr(stem, 'points', `${xy(axs, ays)} ${xy(x, y)}`);
       }
       setText(label, h.label);
     }
