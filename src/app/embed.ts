@@ -19,7 +19,7 @@ const hosted = () => window.parent !== window;
 const post = (message: object) => hosted() && window.parent.postMessage(message, '*');
 const CHANGE_THROTTLE_MS = 150;
 
-type Incoming = { type: 'spline-lab:set-state'; state: unknown } | { type: 'spline-lab:get-state'; id: string | number };
+type Incoming = { type: 'spline-lab:set-state'; state: unknown } | { type: 'spline-lab:get-state'; id: string | number } | { type: 'spline-lab:sized-by-host' };
 
 function readMessage(data: unknown): Incoming | null {
   if (typeof data !== 'object' || data === null) return null;
@@ -27,6 +27,7 @@ function readMessage(data: unknown): Incoming | null {
   // Any set-state is answered: with the new state, or with an error saying what did not fit.
   if (m.type === `${PREFIX}set-state`) return { type: `${PREFIX}set-state`, state: m.state };
   if (m.type === `${PREFIX}get-state` && (typeof m.id === 'string' || typeof m.id === 'number') && String(m.id).length <= 200) return { type: `${PREFIX}get-state`, id: m.id };
+  if (m.type === `${PREFIX}sized-by-host`) return { type: `${PREFIX}sized-by-host` };
   return null;
 }
 
@@ -85,6 +86,10 @@ function mountEmbed(app: HTMLElement, lesson: LessonDefinition, route: Route, on
     if (e.source !== window.parent) return;
     const m = readMessage(e.data);
     if (!m) return;
+    if (m.type === `${PREFIX}sized-by-host`) {
+      document.body.classList.add('sized-by-host');
+      return;
+    }
     if (m.type === `${PREFIX}set-state`) {
       const state = sanitizeState(lesson, m.state);
       if (typeof state === 'string') post({ type: `${PREFIX}error`, message: `set-state was ignored: the state does not fit this lesson. ${state}` });

@@ -31,6 +31,10 @@ test.describe('embedding in a course page', () => {
     await expect(frame.locator('[data-view="coefficients"]')).toBeVisible();
     await expect(frame.locator('[data-view="basis-matrix"]')).toHaveCount(0);
     await expect(frame.locator('.topbar')).toHaveCount(0);
+    // The host sizes the frame, and said so: the plot takes its panel's whole width, not the frame's height.
+    await expect(frame.locator('body')).toHaveClass(/\bsized-by-host\b/);
+    const [plot, figure] = await Promise.all(['.curve-svg', '.curve-figure'].map((q) => frame.locator(q).boundingBox()));
+    expect(plot!.width).toBeCloseTo(figure!.width, 0);
 
     // set-state, then get-state: the derived coefficients are the core's.
     const state = { points: [[0, 0], [4, 1], [2, -1], [1, 3]], t: 0.5, options: {} };
@@ -45,6 +49,42 @@ test.describe('embedding in a course page', () => {
     await expect.poll(async () => (await events()).some((e) => e.data.type === 'spline-lab:change' && e.data.derived?.coefficients?.x?.[0] === cubicCoefficientsExact('hermite', [0, 4, 2, 1])[0]!.toString())).toBe(true);
     // No request left the two origins.
     expect(requests.filter((u) => !u.startsWith(appOrigin(baseURL!)) && !u.startsWith(hostOrigin(baseURL!)) && !u.startsWith('data:') && !u.startsWith('about:'))).toEqual([]);
+  });
+
+  test('in a frame of fixed height with no host script, the whole plot fits in the frame', async ({ page, baseURL, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 900, height: 700 });
+    await page.setContent(`<iframe id="short" title="short" src="${appOrigin(baseURL!)}/embed.html#/bezier?views=curve" style="width:600px;height:400px;border:0"></iframe>`);
+    const frame = page.frameLocator('#short');
+    const plot = frame.locator('.curve-svg');
+    await expect(plot).toBeVisible();
+    const box = (await plot.evaluate((svg) => {
+      const r = svg.getBoundingClientRect();
+      return { width: r.width, height: r.height, panel: svg.closest('.panel')!.getBoundingClientRect().width, frameHeight: innerHeight };
+    }))!;
+    expect(box.frameHeight).toBe(400);
+    // Shorter than the frame, still the plot's own shape, and no longer as wide as its panel.
+    expect(box.height).toBeLessThanOrEqual(box.frameHeight - 64);
+    expect(box.height).toBeGreaterThanOrEqual(240);
+    expect(box.width / box.height).toBeCloseTo(640 / 480, 1);
+    expect(box.width).toBeLessThan(box.panel - 40);
+    // Scrolled to, the whole plot is in the frame: a point dragged to its bottom edge lands there.
+    await plot.scrollIntoViewIfNeeded();
+    const shown = (await plot.boundingBox())!;
+    const frameBox = (await page.locator('#short').boundingBox())!;
+    expect(shown.y).toBeGreaterThanOrEqual(frameBox.y - 1);
+    expect(shown.y + shown.height).toBeLessThanOrEqual(frameBox.y + frameBox.height + 1);
+    const dot = frame.locator('[data-view="curve"] .handle[data-id="p3"] .handle-dot');
+    const before = Number(await frame.locator('input[data-row="3"][data-axis="1"]').inputValue());
+    const start = (await dot.boundingBox())!;
+    const target = shown.y + shown.height - 12;
+    await page.mouse.move(start.x + start.width / 2, start.y + start.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(start.x + start.width / 2, target, { steps: 5 });
+    await page.mouse.up();
+    await expect.poll(async () => Number(await frame.locator('input[data-row="3"][data-axis="1"]').inputValue())).toBeLessThan(before);
+    const moved = (await dot.boundingBox())!;
+    expect(Math.abs(moved.y + moved.height / 2 - target)).toBeLessThan(8);
   });
 
   test('hostile and malformed messages are ignored; the embed keeps working', async ({ page, baseURL, errors }) => {
