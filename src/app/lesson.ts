@@ -47,6 +47,11 @@ export type Control = (
 ) & {
   /** Show the control only in some states (e.g. a mode's own settings). */
   shownWhen?: (state: LessonState) => boolean;
+  /**
+   * The views whose drawing it changes, when not all of them: an embed of other views leaves it
+   * out, since it would change nothing there (tests/unit/controls.test.ts holds it to this).
+   */
+  views?: ViewName[];
 };
 
 export interface LessonDefinition {

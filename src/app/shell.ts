@@ -12,6 +12,7 @@ import { holdNumbers, placeFaces } from './live-numbers';
 import { createWaiting, isBelowFold } from './waiting';
 import { drawFirstScreen, typesetInSteps } from './tex';
 import { present } from './model/lazy';
+import { VIEW_PARTS } from './model/parts';
 import { Store } from './store';
 import { exercisesFor, formatExerciseRoute } from './exercises/registry';
 import { createView, el, keepOverflowReachable, setHidden, setText, viewDragPace, type ViewContext, type ViewInstance } from './views/registry';
@@ -164,7 +165,10 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
   const status = el('p', { className: 'lesson-status', attrs: { role: 'status', 'data-role': 'status' } });
   if (loaded.notice) status.textContent = loaded.notice;
   const controls = el('div', { className: 'controls' });
-  for (const c of lesson.controls ?? []) controls.append(controlNode(c, store, lesson, status));
+  const names = viewsShown(lesson, options.only);
+  // A control that changes none of the views shown (an embed's) would do nothing.
+  const acting = (lesson.controls ?? []).filter((c) => !c.views || c.views.some((v) => names.includes(v)));
+  for (const c of acting) controls.append(controlNode(c, store, lesson, status));
   const reset = el('button', { className: 'btn', text: 'Reset', attrs: { type: 'button', 'data-role': 'reset' } });
   reset.addEventListener('click', () => {
     clearState(lesson.id);
@@ -187,7 +191,6 @@ export function mountLesson(container: HTMLElement, lesson: LessonDefinition, op
     },
     reportInvalid,
   };
-  const names = viewsShown(lesson, options.only);
   const views: { panel: HTMLElement; name: ViewName; view: ViewInstance }[] = names.map((name) => {
     const panel = el('div');
     grid.append(panel);
@@ -347,16 +350,13 @@ function stateFileTools(lesson: LessonDefinition, store: Store<LessonState>, sta
 
 /** Whether the model has what a view draws; a lazy part (model/lazy.ts) is not computed to find out. */
 function hasPart(model: LessonModel, view: ViewName): boolean {
-  switch (view) {
-    case 'curve': return present(model, 'scene');
-    case 'equations': return present(model, 'system') || Boolean(model.equations?.length);
-    case 'constraint-matrix':
-    case 'basis-matrix':
-    case 'coefficients': return present(model, 'system');
-    case 'blending': return present(model, 'blending');
-    case 'per-axis': return present(model, 'perAxis');
-    case 'notes': return Boolean(model.notes?.length || model.table || model.warning) || (present(model, 'badges') && Boolean(model.badges?.length));
-  }
+  return VIEW_PARTS[view].some((key) => {
+    if (!present(model, key)) return false;
+    // A lazy part is there without working it out; a list is there when it has an entry.
+    if (Object.getOwnPropertyDescriptor(model, key)?.get) return true;
+    const value = model[key];
+    return !Array.isArray(value) || value.length > 0;
+  });
 }
 
 export function toc(current: string | null): HTMLElement {

@@ -87,6 +87,26 @@ test.describe('embedding in a course page', () => {
     expect(Math.abs(moved.y + moved.height / 2 - target)).toBeLessThan(8);
   });
 
+  test('an embed shows only the controls that change its views', async ({ page, errors }) => {
+    void errors;
+    await page.goto('./embed.html#/lagrange?views=curve');
+    await expect(page.locator('[data-view="curve"]')).toBeVisible();
+    // "Build x(t)" steps through the equations, which are not here; the projection moves the curve.
+    await expect(page.locator('select[data-option="axis"]')).toHaveCount(0);
+    await page.locator('select[data-option="projection"]').selectOption('xz');
+    await expect(page.locator('[data-view="curve"] .handle').first()).toHaveAttribute('aria-valuetext', /showing xz/);
+    // A new hash is a new embed only when loaded afresh (an embed does not route).
+    await page.goto('about:blank');
+    await page.goto('./embed.html#/lagrange?views=equations');
+    await expect(page.locator('select[data-option="axis"]')).toHaveCount(1);
+    await expect(page.locator('select[data-option="projection"]')).toHaveCount(0);
+    // Adding a point changes every view: it stays.
+    await expect(page.getByRole('button', { name: 'Add a point' })).toBeVisible();
+    // The lesson page itself keeps them all.
+    await page.goto('./#/lagrange');
+    await expect(page.locator('select[data-option="axis"], select[data-option="projection"]')).toHaveCount(2);
+  });
+
   test('hostile and malformed messages are ignored; the embed keeps working', async ({ page, baseURL, errors }) => {
     void errors;
     await page.goto(`${hostOrigin(baseURL!)}/examples/host.html?embed=${encodeURIComponent(`${appOrigin(baseURL!)}/embed.html`)}`);

@@ -70,9 +70,9 @@ export const bezier = defineLesson({
   initial: () => ({ points: [[0, 0], [1, 3], [4, 3.5], [5, 0.5]], t: 0.4, options: { showHull: true, showConstruction: true, transform: 'none' } }),
   views: ['curve', 'notes', 'basis-matrix', 'coefficients', 'blending'],
   controls: [
-    { type: 'toggle', key: 'showHull', label: 'Convex hull' },
-    { type: 'toggle', key: 'showConstruction', label: 'de Casteljau at t' },
-    { type: 'select', key: 'transform', label: 'Affine map', choices: Object.entries(TRANSFORMS).map(([value, { label }]) => ({ value, label })) },
+    { type: 'toggle', key: 'showHull', label: 'Convex hull', views: ['curve'] },
+    { type: 'toggle', key: 'showConstruction', label: 'de Casteljau at t', views: ['curve'] },
+    { type: 'select', key: 'transform', label: 'Affine map', views: ['curve', 'notes'], choices: Object.entries(TRANSFORMS).map(([value, { label }]) => ({ value, label })) },
     { type: 'button', label: 'Raise the degree (same curve)', action: (s) => (s.points.length >= MAX_POINTS ? s : { ...s, points: elevateDegree(s.points).map((p) => p.map((x) => Number(x.toFixed(6)))) }) },
   ],
   pointLabels: (state) => state.points.map((_, i) => `p${i}`),

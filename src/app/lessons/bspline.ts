@@ -309,11 +309,11 @@ export const bspline = defineLesson({
   controls: [
     { type: 'toggle', key: 'general', label: 'Any degree, editable knots' },
     {
-      type: 'select', key: 'segment', label: 'Segment i', shownWhen: (s) => !isGeneral(s),
+      type: 'select', key: 'segment', label: 'Segment i', views: ['curve', 'equations', 'constraint-matrix', 'basis-matrix', 'coefficients', 'notes'], shownWhen: (s) => !isGeneral(s),
       choices: Array.from({ length: SEGMENT_COUNT }, (_, j) => ({ value: String(j + 1), label: `${j + 1}: p${j} … p${j + 3}` })),
     },
     {
-      type: 'select', key: 'influence', label: 'Show what a point moves',
+      type: 'select', key: 'influence', label: 'Show what a point moves', views: ['curve', 'blending', 'notes'],
       choices: [{ value: 'none', label: 'none' }, ...Array.from({ length: POINT_COUNT }, (_, k) => ({ value: String(k), label: pointLabel(k) }))],
     },
     { type: 'range', key: 'degree', label: 'Degree p', min: MIN_DEGREE, max: MAX_DEGREE, step: 1, shownWhen: isGeneral },

@@ -48,9 +48,9 @@ export const catmullRom = defineLesson({
   initial,
   views: ['curve', 'equations', 'basis-matrix', 'coefficients', 'blending', 'notes'],
   controls: [
-    { type: 'range', key: 'segment', label: 'Segment i', min: 0, max: (state) => state.points.length - 2, step: 1 },
+    { type: 'range', key: 'segment', label: 'Segment i', views: ['curve', 'equations', 'basis-matrix', 'coefficients'], min: 0, max: (state) => state.points.length - 2, step: 1 },
     { type: 'range', key: 'tension', label: 'Tension τ', min: 0, max: 1, step: 0.05 },
-    { type: 'toggle', key: 'showTangents', label: 'Tangent at each point' },
+    { type: 'toggle', key: 'showTangents', label: 'Tangent at each point', views: ['curve'] },
     { type: 'button', label: 'Add a point', action: addPoint },
     { type: 'button', label: 'Remove the last point', action: removePoint },
   ],

@@ -91,8 +91,8 @@ export const continuity = defineLesson({
   }),
   views: ['curve', 'notes', 'coefficients'],
   controls: [
-    { type: 'toggle', key: 'showComb', label: 'Curvature comb' },
-    { type: 'toggle', key: 'showAcceleration', label: 'Second derivatives at the join (÷ 6)' },
+    { type: 'toggle', key: 'showComb', label: 'Curvature comb', views: ['curve'] },
+    { type: 'toggle', key: 'showAcceleration', label: 'Second derivatives at the join (÷ 6)', views: ['curve'] },
     { type: 'button', label: 'Snap to C⁰', action: snapC0 },
     { type: 'button', label: 'Snap to G¹', action: snapG1 },
     { type: 'button', label: 'Snap to C¹', action: snapC1 },

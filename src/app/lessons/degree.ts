@@ -149,7 +149,7 @@ export const degree = defineLesson({
   viewTitles: { 'per-axis': 'The one polynomial, coordinate by coordinate', notes: 'Degree, cost and wiggle' },
   controls: [
     { type: 'range', key: 'pointCount', label: 'Points n', min: MIN_POINTS, max: MAX_POINTS, step: 1 },
-    { type: 'toggle', key: 'showPiecewise', label: 'Catmull-Rom cubics through the same points' },
+    { type: 'toggle', key: 'showPiecewise', label: 'Catmull-Rom cubics through the same points', views: ['curve', 'notes'] },
   ],
   pointRange: [MIN_POINTS, MAX_POINTS],
   onOptionChange: (state, key) => (key === 'pointCount' ? withPointCount(state, Number(state.options.pointCount)) : state),

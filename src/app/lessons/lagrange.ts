@@ -123,8 +123,8 @@ export const lagrange = defineLesson({
   views: ['curve', 'equations', 'blending', 'per-axis', 'notes'],
   viewTitles: { equations: 'Building it step by step', blending: 'Basis polynomials Lᵢ(t)' },
   controls: [
-    { type: 'select', key: 'axis', label: 'Build', choices: AXIS_NAMES.map((a) => ({ value: a, label: `${a}(t)` })) },
-    { type: 'select', key: 'projection', label: 'Projection', choices: Object.keys(PROJECTIONS).map((p) => ({ value: p, label: p })) },
+    { type: 'select', key: 'axis', label: 'Build', views: ['equations'], choices: AXIS_NAMES.map((a) => ({ value: a, label: `${a}(t)` })) },
+    { type: 'select', key: 'projection', label: 'Projection', views: ['curve'], choices: Object.keys(PROJECTIONS).map((p) => ({ value: p, label: p })) },
     { type: 'button', label: 'Add a point', action: addPoint },
     { type: 'button', label: 'Remove the last point', action: removePoint },
   ],

@@ -188,8 +188,8 @@ export const representations = defineLesson({
   controls: [
     { type: 'select', key: 'form', label: 'Form', choices: FORMS.map(({ value, label }) => ({ value, label })) },
     { type: 'select', key: 'shape', label: 'Shape', choices: SHAPES },
-    { type: 'range', key: 'grid', label: 'Implicit grid (cells per side)', min: MIN_GRID, max: MAX_GRID, step: 1 },
-    { type: 'range', key: 'share', label: 'Parametric: share of t drawn', min: MIN_SHARE, max: 1, step: MIN_SHARE },
+    { type: 'range', key: 'grid', label: 'Implicit grid (cells per side)', views: ['curve'], min: MIN_GRID, max: MAX_GRID, step: 1 },
+    { type: 'range', key: 'share', label: 'Parametric: share of t drawn', views: ['curve', 'equations'], min: MIN_SHARE, max: 1, step: MIN_SHARE },
   ],
   pointLabels: () => ['P, on the parabola', 'Q, on the circle'],
   moveHandle: (state, id, position) => (id === 'P' ? withPoint(state, 0, position) : id === 'Q' ? withPoint(state, 1, position) : state),
