@@ -4,7 +4,7 @@
  */
 import { loadKatex, useKatexScript } from './katex-source';
 import { allLessons, getLesson, lessonSteps, type LessonDefinition } from './lesson';
-import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
+import { PRESENT_CHANNEL, actionForKey, applyStep, closeLayer, fitStage, pageWithinStep, showLayer, titleFor, type PresentAction, type PresentMessage } from './present';
 import { formatRoute, parseRoute, requestedLesson, type Route } from './route';
 import { isOwnUrlState, rememberUrlState } from './persist';
 import { usePrerenderedOf } from './prerendered';
@@ -242,8 +242,12 @@ export function startApp(app: HTMLElement, katexSrc?: string): void {
     switch (action) {
       case 'toggle': return moveTo(step === null ? 1 : null);
       case 'leave': return layerOpen ? undefined : moveTo(null);
-      case 'next': return step !== null && step < total ? moveTo(step + 1) : nextLesson(1);
-      case 'prev': return step !== null && step > 1 ? moveTo(step - 1) : nextLesson(-1);
+      case 'next':
+        if (step !== null && pageWithinStep(mounted.view.root, 1)) return;
+        return step !== null && step < total ? moveTo(step + 1) : nextLesson(1);
+      case 'prev':
+        if (step !== null && pageWithinStep(mounted.view.root, -1)) return;
+        return step !== null && step > 1 ? moveTo(step - 1) : nextLesson(-1);
       case 'first': return moveTo(1);
       case 'last': return moveTo(total);
       case 'fullscreen':

@@ -53,9 +53,48 @@ export function applyStep(root: HTMLElement, lesson: LessonDefinition, step: num
       root.append(badge);
     }
     badge.textContent = `${current.title === lesson.title ? lesson.title : `${lesson.title}: ${titleFor(current, lesson)}`} · ${step} / ${steps.length}`;
+    delete badge.dataset.more;
+    if (!root.dataset.pagingWatched) {
+      root.dataset.pagingWatched = '';
+      // Scroll does not bubble: caught on the way down, from whichever panel scrolled.
+      root.addEventListener('scroll', () => showMoreBelow(root), { capture: true, passive: true });
+    }
   } else {
     root.querySelector('[data-role="step"]')?.remove();
   }
+}
+
+const shownPanels = (root: HTMLElement) => [...root.querySelectorAll<HTMLElement>('.views-grid > .panel:not(.step-hidden)')];
+const moreBelow = (panel: HTMLElement) => panel.scrollTop + panel.clientHeight < panel.scrollHeight - 1;
+const moreAbove = (panel: HTMLElement) => panel.scrollTop > 0;
+
+/**
+ * The badge says when a panel of the step has more below what is shown (`data-more`, drawn by
+ * the style sheet): the panel's scroll position tells a screen reader the same, and a live
+ * badge whose text said it would speak at every page.
+ */
+function showMoreBelow(root: HTMLElement): void {
+  const badge = root.querySelector<HTMLElement>('[data-role="step"]');
+  if (!badge) return;
+  if (shownPanels(root).some(moreBelow)) badge.dataset.more = '';
+  else delete badge.dataset.more;
+}
+
+/** How much of the last page a new page keeps in sight, in the stage's px: a line or two to read on from. */
+const PAGE_OVERLAP_PX = 60;
+
+/**
+ * A step whose panel still does not fit at the smallest text scrolls; Next and Previous page
+ * through it before they leave the step, so a clicker reaches all of it without a mouse, as a
+ * PDF viewer pages through a tall slide. Returns whether it paged.
+ */
+export function pageWithinStep(root: HTMLElement, direction: 1 | -1): boolean {
+  const panels = shownPanels(root);
+  const panel = direction > 0 ? panels.find(moreBelow) : panels.reverse().find(moreAbove);
+  if (!panel) return false;
+  const reduce = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+  panel.scrollBy({ top: direction * Math.max(1, panel.clientHeight - PAGE_OVERLAP_PX), behavior: reduce ? 'instant' : 'smooth' });
+  return true;
 }
 
 /** The stage's text sizes, in px, a panel steps down through before its content scrolls: 20 on the stage is 30 on a 1080p projector. */
@@ -101,8 +140,10 @@ function fitPanelText(root: HTMLElement, presenting: boolean): void {
     frame: requestAnimationFrame(() => {
       if (!root.isConnected) return;
       shown.forEach(shrinkToFit);
+      showMoreBelow(root);
       state.watcher = new ResizeObserver((entries) => {
         for (const panel of new Set(entries.map((e) => e.target.parentElement?.closest<HTMLElement>('.panel')))) if (panel) shrinkToFit(panel);
+        showMoreBelow(root);
       });
       for (const panel of shown) for (const child of panel.children) state.watcher.observe(child);
     }),
@@ -150,7 +191,7 @@ export function showLayer(kind: 'overview' | 'help' | 'black', onPick: (lesson: 
     layer.append(el('h2', { text: 'All lessons' }), grid);
   } else if (kind === 'help') {
     const keys: [string, string][] = [
-      ['→  Space  PageDown  N', 'next step'], ['←  PageUp  P', 'previous step'], ['Home / End', 'first / last step'],
+      ['→  Space  PageDown  N', 'next step (first the rest of a tall one)'], ['←  PageUp  P', 'previous step (or page)'], ['Home / End', 'first / last step'],
       ['O', 'overview of all lessons'], ['B', 'black screen'], ['F', 'full screen'], ['S', 'speaker notes window'], ['?', 'this help'], ['Esc', 'leave presentation mode'],
     ];
     layer.append(el('h2', { text: 'Keys' }), el('dl', { className: 'key-help' }, ...keys.flatMap(([k, v]) => [el('dt', { text: k }), el('dd', { text: v })])));

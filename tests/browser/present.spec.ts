@@ -41,7 +41,8 @@ test.describe('presentation mode', () => {
       await page.goto(`./#/${id}/1`);
       const total = Number((await page.locator('[data-role="step"]').textContent())!.match(/\/ (\d+)$/)![1]);
       for (let step = 1; step <= total; step++) {
-        if (step > 1) await page.keyboard.press('ArrowRight');
+        // By its link: Next would first page through a step that scrolls (the test below).
+        if (step > 1) await page.goto(`./#/${id}/${step}`);
         await expect(page.locator('[data-role="step"]')).toContainText(`${step} / ${total}`);
         // The text is fitted after the step's first frame.
         await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
@@ -70,6 +71,47 @@ test.describe('presentation mode', () => {
       }
     }
     expect(faults).toEqual([]);
+  });
+
+  test('Next pages through a step too tall for its slide before it moves on, and Previous pages back', async ({ page, errors }) => {
+    void errors;
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await page.goto('./#/compare/2');
+    const badge = page.locator('[data-role="step"]');
+    await expect(badge).toContainText('2 / 2');
+    const notes = page.locator('.views-grid > .panel[data-view="notes"]');
+    const scroll = () => notes.evaluate((p) => ({ top: p.scrollTop, page: p.clientHeight, end: p.scrollHeight - p.clientHeight }));
+    const first = await scroll();
+    // Taller than the slide even at the smallest text: there is more, and the badge says so.
+    expect(first.end).toBeGreaterThan(first.page);
+    await expect(badge).toHaveAttribute('data-more', '');
+    const tops = [first.top];
+    for (let press = 0; press < 10; press++) {
+      await page.keyboard.press('ArrowRight');
+      const now = await scroll();
+      if (now.top === tops[tops.length - 1]) break;
+      // A page on, keeping a little of the last one in sight.
+      expect(now.top - tops[tops.length - 1]!).toBeLessThan(now.page);
+      expect(now.top === now.end || now.top - tops[tops.length - 1]! > now.page / 2).toBe(true);
+      tops.push(now.top);
+      await expect(badge).toContainText('2 / 2');
+    }
+    expect(tops.length).toBeGreaterThan(2);
+    expect(tops[tops.length - 1]).toBe(first.end);
+    await expect(badge).not.toHaveAttribute('data-more');
+    // Back up a page at a time: the step stays until its top is in sight again.
+    await page.keyboard.press('ArrowLeft');
+    expect((await scroll()).top).toBeLessThan(first.end);
+    await expect(badge).toHaveAttribute('data-more', '');
+    await expect(badge).toContainText('2 / 2');
+    for (let press = 0; press < 10 && (await scroll()).top > 0; press++) await page.keyboard.press('ArrowLeft');
+    expect((await scroll()).top).toBe(0);
+    await page.keyboard.press('ArrowLeft');
+    await expect(badge).toContainText('1 / 2');
+    // A step that fits moves on at once.
+    await page.keyboard.press('ArrowRight');
+    await expect(badge).toContainText('2 / 2');
   });
 
   test('a step shows the title its panel has in the lesson', async ({ page, errors }) => {
