@@ -471,8 +471,10 @@ describe('the continuity figure (drag and arrow keys)', () => {
     const figure = joinFigure(continuityGiven(0));
     const bounds = figure.scene(figure.start).bounds;
     expect(figure.scene(figure.drag(figure.start, 'start', [2, 2])).bounds).toEqual(bounds);
-    const far = figure.scene([[R('40'), R('2')], [R('1'), R('0')]]).bounds;
-    expect(far[1]).toBeGreaterThanOrEqual(40);
+    const far = figure.scene([[R('8'), R('2')], [R('1'), R('0')]]).bounds;
+    expect(far[1]).toBeGreaterThanOrEqual(9);
+    // Much further out (40), it would squeeze the given segment: that value goes on the rim instead (join-figure.test.ts).
+    expect(figure.scene([[R('40'), R('2')], [R('1'), R('0')]]).bounds).toEqual(bounds);
   });
 });
 

@@ -7,12 +7,14 @@
  * "C¹ confused with G¹" and "G¹ with α < 0" are named.
  */
 import { Rational, continuityAtJoin, interleavedToPoints, rational, sampleCubic } from '../../core';
+import { formatNumber } from '../format';
 import { segmentCoefficients } from '../model/cubic';
 import { fitBounds } from '../model/scene';
+import { boxSpan, clampToBox, fitAlong, growBox, inBox, keepToBox, scaleBox, toFigureShape, type Box } from './figure-window';
 import { plain, readGrid, texNumber } from './grade';
 import { XY_COLUMNS, labels } from './parts';
 import { Random } from './random';
-import { defineExercise, type FigureMark, type FigureScene, type Grade, type GridFigure, type GridPart, type Label } from './registry';
+import { defineExercise, type FigureHandle, type FigureMark, type FigureScene, type Grade, type GridFigure, type GridPart, type Label } from './registry';
 
 export interface ContinuityGiven {
   /** First segment: P₁(0), P₁(1), P₁′(0), P₁′(1). */
@@ -226,34 +228,107 @@ function awayFrom(p: readonly number[], curve: readonly (readonly number[])[], l
   return unit(v);
 }
 
+/**
+ * The window's rule. It is the variant's own (what it shows before anything is moved), so a drag
+ * never rescales it; a typed answer that leaves it grows it, but only while everything the answer
+ * draws stays within REACH of it (as much again beyond it on every side): further out the given
+ * segment and its labels would shrink to a few pixels, and the join, where the exercise is, would
+ * be lost. So a P₂(0) beyond that is drawn on a rim just inside the window, at its true x or y
+ * where that is in view, with an arrow toward the true point and its value on its label; the
+ * tangent is drawn from where P₂(0) is drawn, at its true length or, if its tip would leave the
+ * window, up to a rim nearer the edge (so it has room even pointing straight out), with an arrow
+ * and its value. The curves are the true ones, cut off by the window.
+ */
+const REACH = 1;
+/** The rims, as parts of the window's larger span: a point's, and a tangent tip's nearer the edge. */
+const POINT_RIM = 0.08;
+const TIP_RIM = 0.03;
+/** Typed values beyond what a double holds (10⁴⁰⁰) are drawn as this: off the scale anyway. */
+const FAR = 1e300;
+
+const drawable = (p: readonly Rational[]) => p.map((x) => Math.max(-FAR, Math.min(FAR, x.toNumber())));
+/** A coordinate for a label, compact (`1.00e6`), and written out from the exact value where a double overflows. */
+function coordinateText(x: Rational): string {
+  const n = x.toNumber();
+  if (Number.isFinite(n)) return formatNumber(n);
+  const digits = ((x.num < 0n ? -x.num : x.num) / x.den).toString();
+  const lead = Math.round(Number(digits.slice(0, 4)) / 10);
+  const [mantissa, exponent] = lead >= 1000 ? [lead / 1000, digits.length] : [lead / 100, digits.length - 1];
+  return `${x.sign() < 0 ? '-' : ''}${mantissa.toFixed(2)}e${exponent}`;
+}
+const valueText = (p: readonly Rational[]) => `(${p.map(coordinateText).join(', ')})`;
+
+/** Which of the two ways across v points more toward `to`. */
+const acrossToward = (v: readonly number[], to: readonly number[]): [number, number] => {
+  const [x, y] = unit(v);
+  return -y * to[0]! + x * to[1]! >= 0 ? [-y, x] : [y, -x];
+};
+
+const samples = (geometry: readonly (readonly number[])[]) => interleavedToPoints(sampleCubic(segmentCoefficients('hermite', geometry), CURVE_SAMPLES), 2);
+
+/**
+ * The core's samples of the first segment, and of the second for start point p and start
+ * tangent v. The second's later half is sampled from its far end (the segment run backwards):
+ * in power form a point near one end is what is left of huge coefficients cancelling out, and
+ * with a typed tangent of 10¹⁵ the half near P₂(1) came out as noise.
+ */
+function joinCurves(g: ContinuityGiven, p: readonly number[], v: readonly number[]): [number[][], number[][]] {
+  const forward = samples([p, g.end[0]!, v, g.end[1]!]);
+  const backward = samples([g.end[0]!, p, g.end[1]!.map((x) => -x), v.map((x) => -x)]).reverse();
+  const half = Math.ceil(CURVE_SAMPLES / 2);
+  return [samples(g.first), [...forward.slice(0, half), ...backward.slice(half)]];
+}
+
 function joinScene(g: ContinuityGiven, values: readonly (readonly Rational[])[], base: readonly (readonly number[])[]): FigureScene {
   const [start, tangent] = values as [Rational[], Rational[]];
-  const tip = add(start, tangent);
-  const second = [numbers(start), g.end[0]!, numbers(tangent), g.end[1]!];
-  const samples = (geometry: readonly (readonly number[])[]) => {
-    return interleavedToPoints(sampleCubic(segmentCoefficients('hermite', geometry), CURVE_SAMPLES), 2);
-  };
+  const [p, v] = [drawable(start), drawable(tangent)];
+  const tip = [p[0]! + v[0]!, p[1]! + v[1]!];
+  const [firstPoints, secondPoints] = joinCurves(g, p, v);
+  // The window: see REACH above.
+  const own = toFigureShape(fitBounds(base));
+  const reach = scaleBox(own, 1 + 2 * REACH);
+  const shown = [p, tip, ...secondPoints];
+  // An answer reaching further is taken in only by those of its two points that are within reach.
+  const taken = shown.every((q) => inBox(q, reach)) ? shown : [p, tip].filter((q) => inBox(q, reach));
+  const bounds: Box = taken.every((q) => inBox(q, own)) ? own : toFigureShape(fitBounds([...base, ...taken]));
+  const span = boxSpan(bounds);
+  const centre = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2];
+  const startOff = !inBox(p, bounds);
+  const at = startOff ? clampToBox(p, growBox(bounds, -POINT_RIM * span)) : p;
+  const tipRim = growBox(bounds, -TIP_RIM * span);
+  const tipBox = inBox(at, tipRim) ? tipRim : bounds;
+  const reachOfTip = !startOff && inBox(tip, bounds) ? 1 : fitAlong(at, v, tipBox);
+  // Held to the box: with a tangent of 10³⁰⁰ the step to the rim is a hair off by rounding.
+  const tipAt = reachOfTip === 1 ? [at[0]! + v[0]!, at[1]! + v[1]!] : clampToBox([at[0]! + reachOfTip * v[0]!, at[1]! + reachOfTip * v[1]!], tipBox);
+  // Far off the window the curve runs along a box it never shows, so its numbers stay drawable.
+  const keep = (points: number[][]) => keepToBox(points, growBox(bounds, span));
   const curves = [
-    { id: 'first', label: 'First segment', role: 'given' as const, points: samples(g.first) },
-    { id: 'second', label: 'Second segment', role: 'answer' as const, points: samples(second) },
+    { id: 'first', label: 'First segment', role: 'given' as const, points: keep(firstPoints) },
+    { id: 'second', label: 'Second segment', role: 'answer' as const, points: keep(secondPoints) },
+  ];
+  const inward = [centre[0]! - at[0]!, centre[1]! - at[1]!];
+  const handles: FigureHandle[] = [
+    {
+      id: 'start', label: 'P₂(0)', kind: 'point', row: 0, position: at, value: numbers(start), color: 0,
+      side: startOff ? unit(inward) : awayFrom(p, secondPoints, v),
+      ...(startOff ? { offScale: { toward: unit([p[0]! - at[0]!, p[1]! - at[1]!]), text: valueText(start) } } : {}),
+    },
+    {
+      id: 'tangent', label: 'P₂′(0)', kind: 'tangent', row: 1, position: tipAt, anchor: at, value: numbers(tangent), color: 2,
+      // Cut short at the rim, its label goes beside the tangent's end, toward the middle of the window.
+      side: reachOfTip < 1 ? unit(acrossToward(v, [centre[0]! - tipAt[0]!, centre[1]! - tipAt[1]!]).map((x, k) => x - 0.6 * unit(v)[k]!)) : unit(v),
+      ...(reachOfTip < 1 ? { offScale: { toward: unit(v), text: valueText(tangent) } } : {}),
+    },
   ];
   const join = g.first[1]!;
-  const handles = [
-    { id: 'start', label: 'P₂(0)', kind: 'point' as const, row: 0, position: numbers(start), value: numbers(start), color: 0, side: awayFrom(numbers(start), curves[1]!.points, numbers(tangent)) },
-    { id: 'tangent', label: 'P₂′(0)', kind: 'tangent' as const, row: 1, position: numbers(tip), anchor: numbers(start), value: numbers(tangent), color: 2, side: unit(numbers(tangent)) },
-  ];
-  // The window is the variant's own, so a drag never rescales it; it grows only for a typed value outside it.
-  const shown = [...handles.map((h) => h.position), ...curves[1]!.points];
-  const own = fitBounds(base);
-  const inside = shown.every(([x, y]) => x! >= own[0] && x! <= own[1] && y! >= own[2] && y! <= own[3]);
   return {
-    bounds: inside ? own : fitBounds([...base, ...shown]),
+    bounds,
     curves,
     // Each label on the side away from its curve and from the tangent at the point (the given
     // points' sides depend on the given numbers only: they are drawn once).
     marks: ([
-      { id: 'p1-0', label: 'P₁(0)', position: g.first[0]!, color: 0, side: awayFrom(g.first[0]!, curves[0]!.points, g.first[2]!) },
-      { id: 'p1-1', label: 'P₁(1)', position: join, color: 1, side: awayFrom(join, curves[0]!.points, g.first[3]!) },
+      { id: 'p1-0', label: 'P₁(0)', position: g.first[0]!, color: 0, side: awayFrom(g.first[0]!, firstPoints, g.first[2]!) },
+      { id: 'p1-1', label: 'P₁(1)', position: join, color: 1, side: awayFrom(join, firstPoints, g.first[3]!) },
       { id: 'd1-1', label: 'P₁′(1)', position: join.map((x, k) => x + g.first[3]![k]!), from: join, color: 3, side: unit(g.first[3]!) },
       { id: 'p2-1', label: 'P₂(1)', position: g.end[0]!, color: 1, side: unit(g.end[1]!) },
     ] as FigureMark[]).map((m) => (handles.some((h) => h.position.every((x, k) => Math.abs(x - m.position[k]!) < 1e-9)) ? { ...m, covered: true } : m)),
@@ -275,7 +350,7 @@ export function joinFigure(g: ContinuityGiven): GridFigure {
     [...g.end[0]!],
     join.map((x, k) => x + g.first[3]![k]!),
     ...[start[0], add(start[0], start[1])].map(numbers),
-    ...joinScene(g, start, [join]).curves.flatMap((c) => c.points),
+    ...joinCurves(g, numbers(start[0]), numbers(start[1])).flat(),
   ];
   return {
     label: 'The two segments at the join: drag P₂(0) and the tip of P₂′(0)',
@@ -284,8 +359,10 @@ export function joinFigure(g: ContinuityGiven): GridFigure {
     drag(values, id, to) {
       const [p, v] = values as [Rational[], Rational[]];
       if (id === 'start') return [to.map(toHalf), [...v]];
-      if (id === 'tangent') return [[...p], to.map((x, k) => toHalf(x - p[k]!.toNumber()))];
-      return values.map((row) => [...row]);
+      if (id !== 'tangent') return values.map((row) => [...row]);
+      // The tip is dragged as it is drawn: from where P₂(0) is drawn (on the rim, if it is off the window).
+      const from = joinScene(g, values, base).handles.find((h) => h.id === 'tangent')!.anchor!;
+      return [[...p], to.map((x, k) => toHalf(x - from[k]!))];
     },
     step(values, id, direction, big) {
       const [p, v] = values as [Rational[], Rational[]];

@@ -106,6 +106,12 @@ export interface FigureHandle {
   color: number;
   /** Which way from the handle its label goes (a unit vector, y up). */
   side: [number, number];
+  /**
+   * Too far out for the window: the handle is drawn on its rim (at `position`) with an arrow
+   * `toward` where the true point lies (a unit vector, y up), and its label gives `text`, the
+   * row's value written out, e.g. `(1.00e6, 0)`.
+   */
+  offScale?: { toward: [number, number]; text: string };
 }
 
 /** What a figure draws for one state of the grid: all numbers computed, nothing left to the view. */
