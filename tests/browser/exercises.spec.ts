@@ -1,7 +1,8 @@
 import AxeBuilder from '@axe-core/playwright';
 import { readFile } from 'node:fs/promises';
 import type { Locator, Page } from '@playwright/test';
-import { constraintRow, cubicCoefficientsExact, ENDPOINT_CONSTRAINTS, lagrangeBasisExact, lagrangeExact, polyToText } from '../../src/core';
+import { constraintRow, cubicCoefficientsExact, deCasteljau, ENDPOINT_CONSTRAINTS, lagrangeBasisExact, lagrangeExact, polyToText } from '../../src/core';
+import { bezierGiven } from '../../src/app/exercises/bezier';
 import { hermiteGiven } from '../../src/app/exercises/hermite';
 import { PROGRESS_KEY } from '../../src/app/exercises/progress';
 import { expect, test } from './fixtures';
@@ -41,6 +42,25 @@ const joinField = (p: Locator, row: number, axis: 'x' | 'y') => entry(p, `${JOIN
 
 /** Every exercise in the registry; the list page is checked to offer exactly these. */
 const EXERCISES = ['lagrange', 'hermite', 'basis-hermite', 'basis-catmull-rom', 'basis-bezier', 'basis-bspline', 'blending', 'continuity', 'bezier', 'bspline'];
+
+/** De Casteljau's table level by level: the given control points, then the points to fill in. */
+const CASTELJAU_LEVELS = [['p₀', 'p₁', 'p₂', 'p₃'], ['p₀₁', 'p₁₂', 'p₂₃'], ['p₀₁₂', 'p₁₂₃'], ['p₀₁₂₃']];
+const CASTELJAU_ROWS = CASTELJAU_LEVELS.slice(1).flat();
+const casteljauField = (i: number, j: number) => `${CASTELJAU_ROWS[i]}, ${'xy'[j]}`;
+
+/** An entry of the table by its name: a given point or a pair of fields. */
+const casteljauEntry = (p: Locator, name: string) => p.getByRole('group', { name, exact: true });
+
+/** The de Casteljau part on a screen of this size, and where each entry of its table is, level by level. */
+async function openCasteljau(page: Page, width: number, height: number): Promise<{ p: Locator; boxes: { x: number; y: number; width: number; height: number }[][] }> {
+  await page.setViewportSize({ width, height });
+  await openExercise(page, '/bezier');
+  const p = part(page, 'casteljau');
+  await expect(casteljauEntry(p, CASTELJAU_LEVELS[0]![0]!)).toBeVisible();
+  const boxes = await Promise.all(CASTELJAU_LEVELS.map((names) => Promise.all(names.map(async (name) => (await casteljauEntry(p, name).boundingBox())!))));
+  return { p, boxes };
+}
+const centreX = (box: { x: number; width: number }) => box.x + box.width / 2;
 
 const CONDITIONS = ['X(0)', 'X(1)', 'X′(0)', 'X′(1)'];
 const UNKNOWNS = ['a', 'b', 'c', 'd'];
@@ -402,6 +422,96 @@ test.describe('exercises', () => {
     await expect(part(page, 'c1').locator('.handle[data-id="tangent"]')).toHaveAttribute('aria-valuetext', 'P₂′(0): x 0, y 1');
     await expect(part(page, 'g0').locator('.handle[data-id="start"]')).toHaveAttribute('aria-valuetext', 'P₂(0): x 2, y 2');
     await expect(page.locator('[data-role="score"]')).toHaveText('Score 40%: 2 of 5 parts right, 3 checks.');
+  });
+
+  test('de Casteljau’s table is a triangle: the control points on top, each entry centred under its two parents, Tab level by level', async ({ page, errors }) => {
+    void errors;
+    const { p, boxes } = await openCasteljau(page, 1280, 800);
+    // The top row is given: the exact control points of the statement, with nothing to type.
+    for (const [i, point] of bezierGiven(0).points.entries()) {
+      const given = casteljauEntry(p, CASTELJAU_LEVELS[0]![i]!);
+      await expect(given).toContainText(`(${point.join(', ')})`);
+      await expect(given.locator('input')).toHaveCount(0);
+    }
+    for (let level = 1; level < boxes.length; level++) {
+      boxes[level]!.forEach((box, i) => {
+        const [left, right] = [boxes[level - 1]![i]!, boxes[level - 1]![i + 1]!];
+        const name = CASTELJAU_LEVELS[level]![i]!;
+        expect(centreX(box), `${name} right of its left parent`).toBeGreaterThan(centreX(left));
+        expect(centreX(box), `${name} left of its right parent`).toBeLessThan(centreX(right));
+        expect(Math.abs(centreX(box) - (centreX(left) + centreX(right)) / 2), `${name} centred under its parents`).toBeLessThan(2);
+        expect(box.y, `${name} below its parents`).toBeGreaterThanOrEqual(Math.max(left.y + left.height, right.y + right.height));
+      });
+      // A level is a row: its entries side by side, one top.
+      for (const box of boxes[level]!) expect(box.y, `level ${level} in one row`).toBeCloseTo(boxes[level]![0]!.y, 0);
+    }
+    // Tab: level 1 left to right, then level 2, then the curve point; x before y in each entry.
+    const order = CASTELJAU_ROWS.flatMap((_, i) => [casteljauField(i, 0), casteljauField(i, 1)]);
+    await entry(p, order[0]!).focus();
+    const visited = [order[0]!];
+    for (let k = 1; k < order.length; k++) {
+      await page.keyboard.press('Tab');
+      visited.push(await page.evaluate(() => document.activeElement?.getAttribute('aria-label') ?? 'no field'));
+    }
+    expect(visited).toEqual(order);
+  });
+
+  test('on a phone de Casteljau’s table stacks a level per row, the entries wrapping, and nothing runs past the screen', async ({ page, errors }) => {
+    void errors;
+    const { p, boxes } = await openCasteljau(page, 390, 844);
+    for (let level = 1; level < boxes.length; level++) {
+      const above = Math.max(...boxes[level - 1]!.map((b) => b.y + b.height));
+      expect(Math.min(...boxes[level]!.map((b) => b.y)), `level ${level} below level ${level - 1}`).toBeGreaterThanOrEqual(above);
+    }
+    const panel = (await p.boundingBox())!;
+    for (const [level, row] of boxes.entries()) {
+      row.forEach((box, i) => {
+        const name = CASTELJAU_LEVELS[level]![i]!;
+        expect(box.x, `${name} inside the panel`).toBeGreaterThanOrEqual(panel.x);
+        expect(box.x + box.width, `${name} inside the panel`).toBeLessThanOrEqual(panel.x + panel.width);
+      });
+    }
+    // No sideways scrolling: neither the page nor the part's panel.
+    expect(await page.evaluate(() => document.documentElement.scrollWidth - innerWidth)).toBeLessThanOrEqual(0);
+    expect(await p.evaluate((n) => n.scrollWidth - n.clientWidth)).toBeLessThanOrEqual(0);
+  });
+
+  test('de Casteljau: a point built from a wrong parent is traced back, marks per field survive a reload, an unreadable field is named', async ({ page, errors }) => {
+    void errors;
+    await openExercise(page, '/bezier');
+    const p = part(page, 'casteljau');
+    const right = deCasteljau(bezierGiven(0).points, 0.5).slice(1).flat().map((point) => point.map(String));
+    const wrong = right.map((row) => [...row]);
+    wrong[0] = ['2', '2'];
+    wrong[3] = ['3', '3']; // right for the wrong p₀₁
+    await fillGrid(p, wrong, casteljauField);
+    await p.getByRole('button', { name: 'Check' }).click();
+    const story = '✗ p₀₁ = 1/2·p₀ + 1/2·p₁ = (1, 2), not (2, 2). p₀₁₂ is right for your p₀₁ and p₁₂, but one of those is wrong: fix the level above first. (partial credit: 83%)';
+    await expect(feedback(p)).toHaveText(story);
+    const p01x = entry(p, 'p₀₁, x');
+    await expect(p01x).toHaveAttribute('aria-invalid', 'true');
+    await expect(p01x.locator('..')).toHaveAttribute('data-mark', 'bad');
+    await expect(entry(p, 'p₀₁, y').locator('..')).toHaveAttribute('data-mark', 'ok');
+    await p.getByRole('button', { name: 'Show the worked solution' }).click();
+    await expect(p.locator('[data-role="solution"] li')).toHaveCount(6);
+    await page.reload();
+    await expect(p01x).toHaveValue('2');
+    await expect(p01x.locator('..')).toHaveAttribute('data-mark', 'bad');
+    await expect(feedback(p)).toHaveText(story);
+    await expect(p.locator('[data-role="solution"]')).toBeVisible();
+    // Typing clears the entry's mark; a field that cannot be read stops the check and is marked.
+    await p01x.fill('1');
+    await expect(p01x.locator('..')).not.toHaveAttribute('data-mark', 'bad');
+    const p12y = entry(p, 'p₁₂, y');
+    await p12y.fill('4/');
+    await p12y.press('Enter');
+    await expect(feedback(p)).toHaveText('Cannot check yet: Cannot read the y of p₁₂: expected a number at character 3.');
+    await expect(p12y).toHaveAttribute('aria-invalid', 'true');
+    await expect(p).not.toContainText('NaN');
+    await fillGrid(p, right, casteljauField);
+    await p12y.press('Enter');
+    await expect(feedback(p)).toContainText('✓ Correct');
+    await expect(p.locator('[data-role="part-status"]')).toHaveText('✓ solved');
   });
 
   test('the exercise list offers exactly the exercises checked for accessibility below', async ({ page, errors }) => {

@@ -635,6 +635,27 @@ const spell = (x: Rational, c: Chooser): string => {
   return c.pick(forms);
 };
 
+describe('a grid of named points is spoken of by its names', () => {
+  // de Casteljau's first level at t = 1/2, for p = (0,0), (2,4), (6,4), (8,0).
+  const expected = [['1', '2'], ['4', '4'], ['7', '2']];
+  const names = { rows: ['p₀₁', 'p₁₂', 'p₂₃'], columns: ['x', 'y'] };
+  it('names the entry that cannot be read, or is empty', () => {
+    const r = checkMatrix([['1', '2'], ['4', '4/'], ['', '2']], expected, names);
+    expect(r.message).toMatch(/^Fill in the x of p₂₃\. Cannot read the y of p₁₂: /);
+    expect(r.entries).toEqual([[true, true], [true, false], [false, true]]);
+  });
+  it('names wrong entries, a wrong sign and swapped rows or columns', () => {
+    expect(checkMatrix([['1', '2'], ['4', '4'], ['7', '-2']], expected, names).message).toBe('The y of p₂₃ has the wrong sign: it should be 2, not −2.');
+    expect(checkMatrix([['1', '2'], ['5', '4'], ['7', '3']], expected, names).message).toBe('2 of 6 entries are wrong: the x of p₁₂; the y of p₂₃.');
+    expect(checkMatrix([['4', '4'], ['1', '2'], ['7', '2']], expected, names).message).toBe('p₀₁ and p₁₂ are swapped.');
+    expect(checkMatrix([['2', '1'], ['4', '4'], ['2', '7']], expected, names).message).toBe('x and y are swapped.');
+  });
+  it('a list of one value per row says the row alone, and a matrix keeps its positions', () => {
+    expect(checkVector(['1', 'x'], ['1', '2'], { rows: ['P(0)', 'P(1)'] }).message).toMatch(/^Cannot read P\(1\): /);
+    expect(checkMatrix([['1', '2'], ['4', '4/'], ['7', '2']], expected).message).toMatch(/^Cannot read row 2, column 2: /);
+  });
+});
+
 describe('checkMatrix never misreports a correct matrix', () => {
   it('every family’s basis matrix, spelled any way', () => {
     fc.assert(

@@ -46,6 +46,8 @@ function tableRows(): { level: number; index: number; tex: string; text: string 
   return rows;
 }
 
+const CONTROL_ROWS: Label[] = labels([['p_0', 'p₀'], ['p_1', 'p₁'], ['p_2', 'p₂'], ['p_3', 'p₃']]);
+
 const lerp = (a: readonly Rational[], b: readonly Rational[], t: Rational) => a.map((x, k) => x.add(b[k]!.sub(x).mul(t)));
 
 function casteljauPart(given: BezierGiven): ExercisePart {
@@ -63,6 +65,7 @@ function casteljauPart(given: BezierGiven): ExercisePart {
       rows: labels(rows.map((r) => [r.tex, r.text] as const)),
       columns: XY_COLUMNS,
       brackets: false,
+      triangle: { top: given.points.map((p, i) => ({ label: CONTROL_ROWS[i]!, value: { tex: pointTeX(p), text: pointText(p) } })) },
       hints: [
         `The first level interpolates neighbouring control points: $p_{01} = (1-t)\\,p_0 + t\\,p_1$, and so on. At $t = \\tfrac{1}{2}$ that is the midpoint.`,
         `$p_{01} = ${pointTeX(expected[0]!)}$. The second level does the same with the first level's points: $p_{012} = (1-t)\\,p_{01} + t\\,p_{12}$.`,
@@ -93,7 +96,6 @@ function casteljauPart(given: BezierGiven): ExercisePart {
 }
 
 const HERMITE_ROWS: Label[] = labels([['P(0)', 'P(0)'], ['P(1)', 'P(1)'], ["P'(0)", 'P′(0)'], ["P'(1)", 'P′(1)']]);
-const CONTROL_ROWS: Label[] = labels([['p_0', 'p₀'], ['p_1', 'p₁'], ['p_2', 'p₂'], ['p_3', 'p₃']]);
 
 function toHermitePart(given: BezierGiven): ExercisePart {
   const hermite = exact(bezierToHermite(given.points));

@@ -21,6 +21,7 @@ import {
   score,
   type Constraint,
   type RationalLike,
+  type GridNames,
 } from '../../core';
 import type { Grade } from './registry';
 
@@ -244,15 +245,15 @@ export function readGrid(input: readonly (readonly string[])[]): Rational[][] | 
 
 const strings = (m: readonly (readonly RationalLike[])[]) => m.map((row) => row.map((x) => rational(x).toString()));
 
-/** A grid of typed numbers against the expected matrix, with named mistakes and reasons. */
-export function gradeGrid(input: string[][], spec: GridSpec): Grade {
+/** A grid of typed numbers against the expected matrix, with named mistakes and reasons; `names` for a grid of named rows (GridNames). */
+export function gradeGrid(input: string[][], spec: GridSpec, names?: GridNames): Grade {
   const expected = strings(spec.expected);
   const check = spec.vector
     ? (() => {
-        const v = checkVector(input.map((row) => row[0] ?? ''), expected.map((row) => row[0]!));
+        const v = checkVector(input.map((row) => row[0] ?? ''), expected.map((row) => row[0]!), names);
         return { ...v, entries: v.entries.map((x) => [x]) };
       })()
-    : checkMatrix(input, expected);
+    : checkMatrix(input, expected, names);
   const entries = check.entries;
   if (check.invalid?.length) return { correct: false, score: 0, message: check.message, entries, unreadable: true };
   if (check.correct) return { correct: true, score: 1, message: check.message, entries };

@@ -74,6 +74,23 @@ export interface GridPart extends PartBase {
   grade(input: string[][]): Grade;
   /** A curve view beside the grid whose handles edit its rows (join-view.ts draws it). */
   figure?: GridFigure;
+  /** Drawn as de Casteljau's triangle instead of a table of rows. */
+  triangle?: TriangleLayout;
+}
+
+/** A given entry of a triangle's top row: its name, and its value as the exercise states it. */
+export interface GivenEntry {
+  label: Label;
+  value: Label;
+}
+
+/**
+ * De Casteljau's table as textbooks draw it: the given top row of n entries, then the grid's rows
+ * level by level (n − 1 entries, then n − 2, …, 1), each under the gap between the two it is
+ * interpolated from. Only the presentation changes: the answer is still the grid's rows × columns.
+ */
+export interface TriangleLayout {
+  top: GivenEntry[];
 }
 
 /** A point or vector the figure shows but the student cannot move. */

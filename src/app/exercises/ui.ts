@@ -12,6 +12,7 @@ import { breakableList, renderTeX } from '../tex';
 import { el, keepOverflowReachable } from '../views/registry';
 import './index';
 import { joinView } from './join-view';
+import { headedColumns } from './parts';
 import {
   exerciseRecord,
   loadProgress,
@@ -38,9 +39,11 @@ import {
   type ExercisePart,
   type Grade,
   type GridPart,
+  type Label,
   type PolynomialPart,
   type Rich,
   type SolutionLine,
+  type TriangleLayout,
 } from './registry';
 
 /** Text with `$…$` TeX into a node, each formula typeset inline. */
@@ -63,9 +66,8 @@ function texNode(tex: string, display: boolean, className = 'tex'): HTMLElement 
   return node;
 }
 
-/** A heading that is typeset on screen and said in words: the TeX is hidden from the reader. */
-function labelled(tex: string, text: string, attrs: Record<string, string>): HTMLElement {
-  const node = el('th', { attrs });
+/** A name or value typeset on screen and said in words: the TeX is hidden from the reader. */
+function spoken<T extends HTMLElement>(node: T, { tex, text }: Label): T {
   const math = texNode(tex, false, 'tex-inline');
   math.setAttribute('aria-hidden', 'true');
   node.append(math, el('span', { className: 'visually-hidden', text }));
@@ -140,46 +142,86 @@ function polynomialWidget(part: PolynomialPart, id: string): Widget {
   };
 }
 
-function gridWidget(part: GridPart, id: string): Widget {
-  const headed = part.columns.some((c) => c.tex !== '');
+const headed = (part: GridPart) => headedColumns(part.columns);
+
+/** The fields of a grid part, rows × columns, each said as its row and, if headed, its column ("p₀₁, x"). */
+function gridFields(part: GridPart, id: string): HTMLInputElement[][] {
+  const inputs: HTMLInputElement[][] = part.rows.map((r, i) =>
+    part.columns.map((c, j) => {
+      const input = el('input', {
+        attrs: { type: 'text', spellcheck: 'false', autocomplete: 'off', inputmode: 'text', 'aria-label': headed(part) ? `${r.text}, ${c.text}` : r.text, 'data-row': String(i), 'data-col': String(j), id: `${id}-${i}-${j}` },
+      });
+      input.addEventListener('input', () => {
+        delete input.parentElement!.dataset.mark;
+        input.removeAttribute('aria-invalid');
+      });
+      // Up and down move between rows, as in a spreadsheet; left and right stay inside the entry.
+      input.addEventListener('keydown', (e) => {
+        const target = e.key === 'ArrowDown' ? inputs[i + 1]?.[j] : e.key === 'ArrowUp' ? inputs[i - 1]?.[j] : undefined;
+        if (target) {
+          e.preventDefault();
+          target.focus();
+        }
+      });
+      return input;
+    }),
+  );
+  return inputs;
+}
+
+/** The fields as a table: a row per grid row under the column headings, with the part's TeX in front. */
+function gridTable(part: GridPart, inputs: readonly HTMLInputElement[][]): HTMLElement {
   const table = el('table', { className: `ex-grid${part.brackets ? ' ex-matrix' : ''}`, attrs: { 'data-role': 'grid' } });
   table.append(el('caption', { className: 'visually-hidden', text: part.title }));
-  if (headed) {
+  if (headed(part)) {
     const head = el('tr', {}, el('td'));
-    part.columns.forEach((c) => head.append(labelled(c.tex, c.text, { scope: 'col' })));
+    part.columns.forEach((c) => head.append(spoken(el('th', { attrs: { scope: 'col' } }), c)));
     table.append(el('thead', {}, head));
   }
-  const inputs: HTMLInputElement[][] = [];
   const body = el('tbody');
-  part.rows.forEach((r, i) => {
-    const tr = el('tr', {}, labelled(r.tex, r.text, { scope: 'row' }));
-    inputs.push(
-      part.columns.map((c, j) => {
-        const input = el('input', {
-          attrs: { type: 'text', spellcheck: 'false', autocomplete: 'off', inputmode: 'text', 'aria-label': headed ? `${r.text}, ${c.text}` : r.text, 'data-row': String(i), 'data-col': String(j), id: `${id}-${i}-${j}` },
-        });
-        input.addEventListener('input', () => {
-          delete input.parentElement!.dataset.mark;
-          input.removeAttribute('aria-invalid');
-        });
-        // Up and down move between rows, as in a spreadsheet; left and right stay inside the entry.
-        input.addEventListener('keydown', (e) => {
-          const target = e.key === 'ArrowDown' ? inputs[i + 1]?.[j] : e.key === 'ArrowUp' ? inputs[i - 1]?.[j] : undefined;
-          if (target) {
-            e.preventDefault();
-            target.focus();
-          }
-        });
-        tr.append(el('td', {}, input));
-        return input;
-      }),
-    );
-    body.append(tr);
-  });
+  part.rows.forEach((r, i) => body.append(el('tr', {}, spoken(el('th', { attrs: { scope: 'row' } }), r), ...inputs[i]!.map((input) => el('td', {}, input)))));
   table.append(body);
   const lhs = part.lhs ? texNode(part.lhs, false, 'tex-inline ex-grid-lhs') : null;
   lhs?.setAttribute('aria-hidden', 'true');
-  const grid = el('div', { className: 'ex-grid-wrap' }, ...(lhs ? [lhs] : []), table);
+  return el('div', { className: 'ex-grid-wrap' }, ...(lhs ? [lhs] : []), table);
+}
+
+/**
+ * The fields as de Casteljau's triangle: the given top row, then a row per level. With n given
+ * entries the grid has 2n columns and each entry spans two, one column further in per level, so
+ * it sits under the gap between its two parents. The rows come level by level, left to right,
+ * so that is also the order of the fields for the keyboard. Too narrow for that, the CSS stacks
+ * the levels instead.
+ */
+function gridTriangle(part: GridPart, { top }: TriangleLayout, inputs: readonly HTMLInputElement[][], id: string): HTMLElement {
+  const triangle = el('div', { className: 'ex-grid ex-tri', attrs: { 'data-role': 'grid', role: 'group', 'aria-label': part.title } });
+  triangle.style.setProperty('--tri-columns', String(2 * top.length));
+  const entry = (level: number, index: number, label: Label, body: HTMLElement) => {
+    const nameId = `${id}-name-${level}-${index}`;
+    const node = el('div', { className: 'ex-tri-entry', attrs: { role: 'group', 'aria-labelledby': nameId } }, spoken(el('span', { className: 'ex-tri-name', attrs: { id: nameId } }), label), body);
+    node.style.gridRow = String(level + 1);
+    node.style.gridColumn = `${1 + level + 2 * index} / span 2`;
+    return node;
+  };
+  // A point as it is written, (x, y), with a field in each place; the fields' names say the rest.
+  const punctuation = (text: string) => el('span', { text, attrs: { 'aria-hidden': 'true' } });
+  const point = (fields: readonly HTMLInputElement[]) =>
+    el('span', { className: 'ex-tri-point' }, punctuation('('), ...fields.flatMap((input, j) => [...(j ? [punctuation(',')] : []), el('span', { className: 'ex-tri-cell' }, input)]), punctuation(')'));
+  let row = 0;
+  for (let level = 0; level < top.length; level++) {
+    const entries = Array.from({ length: top.length - level }, (_, index) => {
+      if (level === 0) return entry(0, index, top[index]!.label, spoken(el('span', { className: 'ex-tri-given' }), top[index]!.value));
+      const k = row++;
+      return entry(level, index, part.rows[k]!, point(inputs[k]!));
+    });
+    triangle.append(el('div', { className: 'ex-tri-level' }, ...entries));
+  }
+  return el('div', { className: 'ex-tri-wrap' }, triangle);
+}
+
+function gridWidget(part: GridPart, id: string): Widget {
+  const inputs = gridFields(part, id);
+  const grid = part.triangle ? gridTriangle(part, part.triangle, inputs, id) : gridTable(part, inputs);
   // A figure beside the grid: its handles and the fields are one state (see join-view.ts).
   const figure = part.figure ? joinView(part.figure, inputs, id) : null;
   return {

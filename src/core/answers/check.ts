@@ -225,20 +225,45 @@ export function checkPolynomial(
 // ---------------------------------------------------------------------------------------------
 // Matrices and vectors
 
+/** How the messages name an entry (in a sentence and at its start), a set of rows and one of columns. */
 interface Labels {
   entry(i: number, j: number): string;
   entryCap(i: number, j: number): string;
+  rows(ks: readonly number[]): string;
+  columns(ks: readonly number[]): string;
 }
+
+const counted = (one: string, many: string) => (ks: readonly number[]) => `${ks.length === 1 ? one : many} ${listWords(ks.map((k) => String(k + 1)))}`;
 
 const MATRIX_LABELS: Labels = {
   entry: (i, j) => `row ${i + 1}, column ${j + 1}`,
   entryCap: (i, j) => `Row ${i + 1}, column ${j + 1}`,
+  rows: counted('Row', 'Rows'),
+  columns: counted('Column', 'Columns'),
 };
 
 const VECTOR_LABELS: Labels = {
   entry: (i) => `entry ${i + 1}`,
   entryCap: (i) => `Entry ${i + 1}`,
+  rows: counted('Entry', 'Entries'),
+  columns: counted('Column', 'Columns'),
 };
+
+/**
+ * Names for a grid whose rows are named things, not positions (a list of points p₀₁, p₁₂, …
+ * with columns x, y): the messages then say "the y of p₁₂", where "row 2, column 2" would
+ * leave the student to count. Without `columns`, each row is one entry.
+ */
+export interface GridNames {
+  rows: readonly string[];
+  columns?: readonly string[];
+}
+
+function namedLabels({ rows, columns }: GridNames): Labels {
+  const name = (i: number, j: number, the: string) => (columns ? `${the} ${columns[j]} of ${rows[i]}` : rows[i]!);
+  const named = (names: readonly string[]) => (ks: readonly number[]) => listWords(ks.map((k) => names[k]!));
+  return { entry: (i, j) => name(i, j, 'the'), entryCap: (i, j) => name(i, j, 'The'), rows: named(rows), columns: columns ? named(columns) : counted('Column', 'Columns') };
+}
 
 interface Diagnosis {
   correct: boolean;
@@ -368,15 +393,14 @@ function diagnose(input: readonly (readonly string[])[], E: Rational[][], labels
   if (wrongRows.length === 2) {
     const [p, q] = wrongRows as [number, number];
     if (!rowEqual(p, q) && all((i, j) => E[i === p ? q : i === q ? p : i]![j]!)) {
-      const what = vector ? 'Entries' : 'Rows';
-      return fail('row-swap', `${what} ${p + 1} and ${q + 1} are swapped.`, { rows: one([p, q]) });
+      return fail('row-swap', `${labels.rows([p, q])} are swapped.`, { rows: one([p, q]) });
     }
   }
   // Two columns swapped.
   if (!vector && wrongCols.length === 2) {
     const [p, q] = wrongCols as [number, number];
     if (!colEqual(p, q) && all((i, j) => E[i]![j === p ? q : j === q ? p : j]!)) {
-      return fail('column-swap', `Columns ${p + 1} and ${q + 1} are swapped.`, { columns: one([p, q]) });
+      return fail('column-swap', `${labels.columns([p, q])} are swapped.`, { columns: one([p, q]) });
     }
   }
   // A factor forgotten in front of a matrix or a vector: a lone number has no factor in front to forget.
@@ -397,13 +421,11 @@ function diagnose(input: readonly (readonly string[])[], E: Rational[][], labels
   }
   const rowThird = (i: number) => T[i]!.every((s, j) => matches(s, third(i, j)));
   if (several && wrongRows.every(rowThird)) {
-    const which = vector ? `${wrongRows.length === 1 ? 'Entry' : 'Entries'} ${listWords(one(wrongRows).map(String))}` : `${wrongRows.length === 1 ? 'Row' : 'Rows'} ${listWords(one(wrongRows).map(String))}`;
-    return fail('missing-three', `${which} should be 3 times yours: a factor 3 is missing there.`, { rows: one(wrongRows) });
+    return fail('missing-three', `${labels.rows(wrongRows)} should be 3 times yours: a factor 3 is missing there.`, { rows: one(wrongRows) });
   }
   const colThird = (j: number) => T.every((row, i) => matches(row[j]!, third(i, j)));
   if (several && !vector && wrongCols.every(colThird)) {
-    const which = `${wrongCols.length === 1 ? 'Column' : 'Columns'} ${listWords(one(wrongCols).map(String))}`;
-    return fail('missing-three', `${which} should be 3 times yours: a factor 3 is missing there.`, { columns: one(wrongCols) });
+    return fail('missing-three', `${labels.columns(wrongCols)} should be 3 times yours: a factor 3 is missing there.`, { columns: one(wrongCols) });
   }
   // Exactly one entry with the wrong sign.
   const wrongAt: [number, number][] = [];
@@ -441,8 +463,9 @@ function diagnose(input: readonly (readonly string[])[], E: Rational[][], labels
 export function checkMatrix(
   input: readonly (readonly string[])[],
   expected: readonly (readonly (number | string)[])[],
+  names?: GridNames,
 ): MatrixCheck {
-  const d = diagnose(input, expectedMatrix(expected), MATRIX_LABELS, false);
+  const d = diagnose(input, expectedMatrix(expected), names ? namedLabels(names) : MATRIX_LABELS, false);
   const out: MatrixCheck = { correct: d.correct, entries: d.entries, message: d.message };
   if (d.mistake) out.mistake = d.mistake;
   if (d.rows) out.rows = d.rows;
@@ -452,10 +475,10 @@ export function checkMatrix(
 }
 
 /** Marks a typed vector; the same rules as a one-column matrix, with messages about entries. */
-export function checkVector(input: readonly string[], expected: readonly (number | string)[]): VectorCheck {
+export function checkVector(input: readonly string[], expected: readonly (number | string)[], names?: GridNames): VectorCheck {
   const want = expectedValues(expected, 'The expected vector');
   const rows = isArray(input) ? input.map((x) => [x]) : (input as unknown as string[][]);
-  const d = diagnose(rows, want.map((v) => [v]), VECTOR_LABELS, true);
+  const d = diagnose(rows, want.map((v) => [v]), names ? namedLabels({ rows: names.rows }) : VECTOR_LABELS, true);
   const out: VectorCheck = { correct: d.correct, entries: d.entries.map((row) => row[0]!), message: d.message };
   if (d.mistake) out.mistake = d.mistake as VectorMistake;
   if (d.rows) out.indices = d.rows;

@@ -18,6 +18,7 @@ export {
   checkVector,
   score,
   type EntryError,
+  type GridNames,
   type MatrixCheck,
   type MatrixMistake,
   type PolynomialCheck,
