@@ -4,7 +4,7 @@ const plot = $('plot');
 const fixed = [[300, 200], [600, 150], [800, 600]];
 // The three fixed points as the polylines write them, once: the page makes only the DOM changes.
 const [c1, c2, c3] = fixed.map((q) => q.join(' '));
-const SNAP = 154 / 20; // screen pixels per snap: the embed's plot shows about 154 px per unit
+const SNAP = 118 / 20; // screen pixels per snap: the embed's plot at 1280×800 shows about 118 px per unit
 /** Chords of the curve's polyline, as many as the embed draws this curve with. */
 const CHORDS = 49;
 let last = '';
