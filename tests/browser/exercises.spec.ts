@@ -540,6 +540,9 @@ test.describe('exercises', () => {
               f.dispatchEvent(new Event('input', { bubbles: true }));
             });
             all('.ex-part form').forEach((f) => (f as HTMLFormElement).requestSubmit());
+            // Each Check scrolled its message into view: back at the top, no button lies half
+            // under the sticky top bar, where axe would count only its uncovered part as its size.
+            window.scrollTo(0, 0);
           });
           if (route) await expect(page.locator('[data-role="feedback"][data-result]').first()).toBeVisible();
           const results = await new AxeBuilder({ page }).options({ resultTypes: ['violations'] }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa']).analyze();
