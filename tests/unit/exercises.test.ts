@@ -419,14 +419,14 @@ describe('the continuity figure (drag and arrow keys)', () => {
     const start = figure.start;
     // Halfway to P₂(1) = (4, 1) is (3, 3/2), half a unit under P₁(0): too close; beside the join there is room.
     expect(text(start)).toEqual([['1', '1'], ['0', '-1']]);
-    const moved = figure.drag(start, 'start', [2.1, 1.9]);
+    const moved = figure.drag(start, 'start', [2.1, 1.9], figure.scene(start));
     expect(text(moved)).toEqual([['2', '2'], ['0', '-1']]);
     const scene = figure.scene(moved);
     expect(scene.handles.map((h) => [h.id, h.position, h.value])).toEqual([['start', [2, 2], [2, 2]], ['tangent', [2, 1], [0, -1]]]);
     // The handle now stands on P₁(1): that label gives way to its own.
     expect(scene.marks.filter((m) => m.covered).map((m) => m.id)).toEqual(['p1-1']);
     expect(figure.scene(start).marks.some((m) => m.covered)).toBe(false);
-    expect(text(figure.drag(moved, 'tangent', [2.2, 3.1]))).toEqual([['2', '2'], ['0', '1']]);
+    expect(text(figure.drag(moved, 'tangent', [2.2, 3.1], figure.scene(moved)))).toEqual([['2', '2'], ['0', '1']]);
     // Arrow keys on the tangent: four up make it P₁′(1), a C¹ join; so does one up with Shift.
     let keyed = moved;
     for (const d of [[0, 1], [0, 1], [0, 1], [0, 1]] as const) keyed = figure.step(keyed, 'tangent', d, false);
@@ -451,7 +451,7 @@ describe('the continuity figure (drag and arrow keys)', () => {
       expect(joinStart(given).map((row) => row.map(String))).toEqual(figure.start.map((row) => row.map(String)));
       for (const target of ['g0', 'c1', 'g1-alpha', 'g1-not-c1', 'corner'] as const) expect(gradeJoin(fields, given, target).correct, `seed ${seed} ${target}`).toBe(false);
       // With the start point moved onto the join, the start tangent makes a corner.
-      const onJoin = figure.drag(figure.start, 'start', given.first[1]!);
+      const onJoin = figure.drag(figure.start, 'start', given.first[1]!, figure.scene(figure.start));
       expect(gradeJoin(onJoin.map((row) => row.map(figure.format)), given, 'corner').correct, `seed ${seed}`).toBe(true);
       const scene = figure.scene(figure.start);
       const [first, second] = scene.curves;
@@ -470,7 +470,7 @@ describe('the continuity figure (drag and arrow keys)', () => {
   it('the window stays put for moves inside it and grows for a typed value outside it', () => {
     const figure = joinFigure(continuityGiven(0));
     const bounds = figure.scene(figure.start).bounds;
-    expect(figure.scene(figure.drag(figure.start, 'start', [2, 2])).bounds).toEqual(bounds);
+    expect(figure.scene(figure.drag(figure.start, 'start', [2, 2], figure.scene(figure.start))).bounds).toEqual(bounds);
     const far = figure.scene([[R('8'), R('2')], [R('1'), R('0')]]).bounds;
     expect(far[1]).toBeGreaterThanOrEqual(9);
     // Much further out (40), it would squeeze the given segment: that value goes on the rim instead (join-figure.test.ts).

@@ -112,7 +112,7 @@ describe('the continuity figure for any typed value', () => {
     const from = handle(scene, 'tangent').anchor!;
     expect(inBox(from, scene.bounds)).toBe(true);
     const to = [3, 2];
-    const dragged = figure.drag(values, 'tangent', to);
+    const dragged = figure.drag(values, 'tangent', to, figure.scene(values));
     expect(dragged[0]!.map(String)).toEqual(['-250000', '2']);
     const tip = handle(figure.scene(dragged), 'tangent');
     expect(tip.offScale).toBeUndefined();

@@ -356,12 +356,12 @@ export function joinFigure(g: ContinuityGiven): GridFigure {
     label: 'The two segments at the join: drag P₂(0) and the tip of P₂′(0)',
     start,
     scene: (values) => joinScene(g, values, base),
-    drag(values, id, to) {
+    drag(values, id, to, drawn) {
       const [p, v] = values as [Rational[], Rational[]];
       if (id === 'start') return [to.map(toHalf), [...v]];
       if (id !== 'tangent') return values.map((row) => [...row]);
       // The tip is dragged as it is drawn: from where P₂(0) is drawn (on the rim, if it is off the window).
-      const from = joinScene(g, values, base).handles.find((h) => h.id === 'tangent')!.anchor!;
+      const from = drawn.handles.find((h) => h.id === 'tangent')!.anchor!;
       return [[...p], to.map((x, k) => toHalf(x - from[k]!))];
     },
     step(values, id, direction, big) {

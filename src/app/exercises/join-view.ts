@@ -468,11 +468,11 @@ export function joinView(spec: GridFigure, inputs: HTMLInputElement[][], id: str
   }, { passive: false });
   const pointer = handlePointer(plot, figure, {
     drag: (handle, at) => {
-      const next = spec.drag(values, handle, pointerWorld(at));
+      const next = spec.drag(values, handle, pointerWorld(at), scene);
       if (next.some((row, i) => row.some((x, j) => !x.equals(values[i]![j]!)))) commit(next);
     },
     place: (handle, at) => {
-      commit(spec.drag(values, handle, pointerWorld(at)));
+      commit(spec.drag(values, handle, pointerWorld(at), scene));
       handleNodes.get(handle)?.focus();
     },
     selected: (handle) => handleNodes.forEach((node, key) => node.classList.toggle('selected', key === handle)),

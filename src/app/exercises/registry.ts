@@ -150,8 +150,11 @@ export interface GridFigure {
   /** The state shown while the fields are empty (an unanswered start, not the answer). */
   start: Rational[][];
   scene(values: readonly (readonly Rational[])[]): FigureScene;
-  /** The values after handle `id` was dragged to world point `to` (snapped to the figure's grid). */
-  drag(values: readonly (readonly Rational[])[], id: string, to: readonly number[]): Rational[][];
+  /**
+   * The values after handle `id` was dragged to world point `to` (snapped to the figure's grid);
+   * `drawn` is the scene of `values` as the figure shows it, where each handle is drawn.
+   */
+  drag(values: readonly (readonly Rational[])[], id: string, to: readonly number[], drawn: FigureScene): Rational[][];
   /** The values after an arrow key on handle `id` (direction in x and y; `big` with Shift). */
   step(values: readonly (readonly Rational[])[], id: string, direction: readonly [number, number], big: boolean): Rational[][];
   /** How a value is written into a field after a drag (`1.5`, `-1/3`). */

@@ -142,14 +142,13 @@ function polynomialWidget(part: PolynomialPart, id: string): Widget {
   };
 }
 
-const headed = (part: GridPart) => headedColumns(part.columns);
 
 /** The fields of a grid part, rows × columns, each said as its row and, if headed, its column ("p₀₁, x"). */
 function gridFields(part: GridPart, id: string): HTMLInputElement[][] {
   const inputs: HTMLInputElement[][] = part.rows.map((r, i) =>
     part.columns.map((c, j) => {
       const input = el('input', {
-        attrs: { type: 'text', spellcheck: 'false', autocomplete: 'off', inputmode: 'text', 'aria-label': headed(part) ? `${r.text}, ${c.text}` : r.text, 'data-row': String(i), 'data-col': String(j), id: `${id}-${i}-${j}` },
+        attrs: { type: 'text', spellcheck: 'false', autocomplete: 'off', inputmode: 'text', 'aria-label': headedColumns(part.columns) ? `${r.text}, ${c.text}` : r.text, 'data-row': String(i), 'data-col': String(j), id: `${id}-${i}-${j}` },
       });
       input.addEventListener('input', () => {
         delete input.parentElement!.dataset.mark;
@@ -173,7 +172,7 @@ function gridFields(part: GridPart, id: string): HTMLInputElement[][] {
 function gridTable(part: GridPart, inputs: readonly HTMLInputElement[][]): HTMLElement {
   const table = el('table', { className: `ex-grid${part.brackets ? ' ex-matrix' : ''}`, attrs: { 'data-role': 'grid' } });
   table.append(el('caption', { className: 'visually-hidden', text: part.title }));
-  if (headed(part)) {
+  if (headedColumns(part.columns)) {
     const head = el('tr', {}, el('td'));
     part.columns.forEach((c) => head.append(spoken(el('th', { attrs: { scope: 'col' } }), c)));
     table.append(el('thead', {}, head));
